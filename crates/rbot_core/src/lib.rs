@@ -1,0 +1,41 @@
+//! # rbot_core — the mathematics of the rbot robotics course
+//!
+//! Everything the lessons compute lives here, in `f64` on [`nalgebra`], with no UI or web dependency
+//! (enforced by `cargo xtask check-deps`). The user interface never re-derives a formula: it calls
+//! these functions and shows what they return.
+//!
+//! ## Conventions
+//! - **Angles are in radians** everywhere in this crate. The user interface converts to degrees for
+//!   display where students expect them.
+//! - **Twists and screws are `[ω; v]`** (angular part first) and wrenches `[m; f]`, as in Lynch & Park,
+//!   *Modern Robotics*. The course notes use `(v, ω)` in places; see [`errata`].
+//! - Column vectors; a transform named `a_from_b` maps coordinates in frame `b` to frame `a`.
+//! - Joint-space vectors are [`nalgebra::DVector<f64>`]; Jacobians are `m × n` with one column per joint.
+//! - Planar arms: link `i` has length `lᵢ`, joint `i` turns by `θᵢ` relative to the previous link,
+//!   and the absolute angle of link `i` is `φᵢ = θ₁ + … + θᵢ`, measured counter-clockwise from the
+//!   base `x` axis.
+//! - Singular and near-singular cases are results, not errors: a rank-deficient Jacobian gives a
+//!   manipulability of exactly `0` and an infinite condition number, never `NaN`. Non-finite *inputs*
+//!   are reported (an `Err`, or `NaN` where the signature is a plain number), never hidden.
+//!
+//! ## Modules
+//! - [`kinematics`]: planar forward kinematics and Jacobians.
+//! - [`manipulability`]: singular values, Yoshikawa's measure, condition number, isotropy, velocity and
+//!   force ellipsoids.
+//! - [`errata`]: mistakes found in the course notes, each with a numerical check of the correction.
+//! - [`angles`]: wrapping and degree/radian helpers.
+
+pub mod angles;
+pub mod errata;
+pub mod kinematics;
+pub mod manipulability;
+
+/// The one absolute tolerance for "numerically zero" quantities of order one (lengths in metres,
+/// angles in radians), after the Modern Robotics library's `NearZero`.
+///
+/// Relative questions (is a Jacobian rank-deficient?) use a tolerance scaled by the size of the
+/// matrix instead; see [`manipulability::rank_tolerance`].
+pub const NEAR_ZERO: f64 = 1e-6;
+
+#[cfg(all(test, target_arch = "wasm32"))]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
