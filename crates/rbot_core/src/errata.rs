@@ -38,7 +38,8 @@ impl ErratumCheck {
     /// `true` when the corrected form agrees with the reference within `tol` and the notes' form does
     /// not: the erratum is confirmed at this configuration.
     pub fn confirms(&self, tol: f64) -> bool {
-        self.corrected_deviation <= tol && (self.notes_deviation > tol || self.notes_deviation.is_nan())
+        self.corrected_deviation <= tol
+            && (self.notes_deviation > tol || self.notes_deviation.is_nan())
     }
 }
 
@@ -74,7 +75,13 @@ pub fn notes_fk_2r(l1: f64, l2: f64, theta1: f64, theta2: f64) -> (f64, f64) {
 
 /// The planar 2R Jacobian as printed in (4.5.3); it needs the joint velocity `θ̇₂`, a sign that it
 /// is not a Jacobian.
-pub fn notes_jacobian_2r(l1: f64, l2: f64, theta1: f64, theta2: f64, theta2_dot: f64) -> Matrix2<f64> {
+pub fn notes_jacobian_2r(
+    l1: f64,
+    l2: f64,
+    theta1: f64,
+    theta2: f64,
+    theta2_dot: f64,
+) -> Matrix2<f64> {
     let c12 = (theta1 + theta2).cos();
     Matrix2::new(
         -l1 * theta1.sin(),
@@ -112,7 +119,13 @@ pub fn check_fk_2r(l1: f64, l2: f64, theta1: f64, theta2: f64) -> ErratumCheck {
 }
 
 /// Central finite-difference Jacobian of [`composed_fk_2r`], step `h` (radians).
-fn finite_difference_jacobian_2r(l1: f64, l2: f64, theta1: f64, theta2: f64, h: f64) -> Matrix2<f64> {
+fn finite_difference_jacobian_2r(
+    l1: f64,
+    l2: f64,
+    theta1: f64,
+    theta2: f64,
+    h: f64,
+) -> Matrix2<f64> {
     let diff = |dt1: f64, dt2: f64| {
         let (xp, yp) = composed_fk_2r(l1, l2, theta1 + dt1, theta2 + dt2);
         let (xm, ym) = composed_fk_2r(l1, l2, theta1 - dt1, theta2 - dt2);
@@ -124,7 +137,13 @@ fn finite_difference_jacobian_2r(l1: f64, l2: f64, theta1: f64, theta2: f64, h: 
 /// Checks [`JACOBIAN_2R`]: both Jacobians against central finite differences of the independently
 /// composed forward kinematics (step 1e-6 rad); deviations are Frobenius norms. The notes' form is
 /// evaluated with `θ̇₂ = theta2_dot`.
-pub fn check_jacobian_2r(l1: f64, l2: f64, theta1: f64, theta2: f64, theta2_dot: f64) -> ErratumCheck {
+pub fn check_jacobian_2r(
+    l1: f64,
+    l2: f64,
+    theta1: f64,
+    theta2: f64,
+    theta2_dot: f64,
+) -> ErratumCheck {
     let reference = finite_difference_jacobian_2r(l1, l2, theta1, theta2, 1e-6);
     let notes = notes_jacobian_2r(l1, l2, theta1, theta2, theta2_dot);
     let ours = planar_jacobian(&[l1, l2], &[theta1, theta2]);
@@ -166,7 +185,11 @@ pub fn check_ellipsoid(lengths: &[f64], q: &[f64], samples: usize) -> Option<Err
     } else {
         None
     };
-    let mut notes: f64 = if notes_form.is_some() { 0.0 } else { f64::INFINITY };
+    let mut notes: f64 = if notes_form.is_some() {
+        0.0
+    } else {
+        f64::INFINITY
+    };
     for k in 0..samples {
         let t = std::f64::consts::TAU * (k as f64) / (samples as f64);
         let theta_dot = &r1 * t.cos() + &r2 * t.sin();
@@ -211,10 +234,16 @@ mod tests {
     fn the_ellipsoid_form_holds_for_a_non_square_jacobian() {
         let c = check_ellipsoid(&[1.0, 1.0, 0.5], &[0.2, 0.9, -0.4], 64).unwrap();
         assert!(c.corrected_deviation < 1e-10, "{c:?}");
-        assert!(c.notes_deviation.is_infinite(), "no inverse of a 2×3 J: {c:?}");
+        assert!(
+            c.notes_deviation.is_infinite(),
+            "no inverse of a 2×3 J: {c:?}"
+        );
         // For a square, regular J both forms coincide (the erratum is about generality).
         let c = check_ellipsoid(&[1.0, 1.0], &[0.2, 0.9], 64).unwrap();
-        assert!(c.corrected_deviation < 1e-10 && c.notes_deviation < 1e-10, "{c:?}");
+        assert!(
+            c.corrected_deviation < 1e-10 && c.notes_deviation < 1e-10,
+            "{c:?}"
+        );
         // Singular: J Jᵀ has no inverse.
         assert!(check_ellipsoid(&[1.0, 1.0], &[0.2, 0.0], 8).is_none());
     }

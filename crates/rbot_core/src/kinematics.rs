@@ -297,9 +297,9 @@ pub fn planar_jacobian(lengths: &[f64], q: &[f64]) -> DMatrix<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::{FRAC_PI_2, PI};
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-    use std::f64::consts::{FRAC_PI_2, PI};
 
     #[test]
     fn two_link_jacobian_matches_the_closed_form() {
@@ -328,15 +328,30 @@ mod tests {
             })
         );
         let err = PlanarArm::new(vec![1.0, 0.0, 2.0]).unwrap_err();
-        assert_eq!(err, KinematicsError::BadLength { index: 2, value: 0.0 });
+        assert_eq!(
+            err,
+            KinematicsError::BadLength {
+                index: 2,
+                value: 0.0
+            }
+        );
         assert!(err.to_string().contains("link 2"), "{err}");
-        assert!(PlanarArm::new(vec![f64::NAN]).is_err(), "NaN length rejected");
-        assert!(PlanarArm::new(vec![f64::INFINITY]).is_err(), "∞ length rejected");
+        assert!(
+            PlanarArm::new(vec![f64::NAN]).is_err(),
+            "NaN length rejected"
+        );
+        assert!(
+            PlanarArm::new(vec![f64::INFINITY]).is_err(),
+            "∞ length rejected"
+        );
 
         let arm = PlanarArm::new(vec![1.0, 1.0]).unwrap();
         assert_eq!(
             arm.fk(&[0.0]),
-            Err(KinematicsError::WrongJointCount { links: 2, angles: 1 })
+            Err(KinematicsError::WrongJointCount {
+                links: 2,
+                angles: 1
+            })
         );
         assert!(matches!(
             arm.jacobian(&[0.0, f64::NAN]),

@@ -61,7 +61,9 @@ pub enum ManipulabilityError {
         value: f64,
     },
     /// More rows or columns than [`MAX_JACOBIAN_DIM`].
-    #[error("the Jacobian is {rows} × {cols}; at most {MAX_JACOBIAN_DIM} rows and columns are analysed")]
+    #[error(
+        "the Jacobian is {rows} × {cols}; at most {MAX_JACOBIAN_DIM} rows and columns are analysed"
+    )]
     TooLarge {
         /// Rows of the input.
         rows: usize,
@@ -335,7 +337,8 @@ pub fn planar_sweep(lengths: &[f64], q: &[f64], joint: usize, samples: usize) ->
     let mut q = q.to_vec();
     (0..samples)
         .map(|k| {
-            let theta = -std::f64::consts::PI + std::f64::consts::TAU * (k as f64) / ((samples - 1) as f64);
+            let theta =
+                -std::f64::consts::PI + std::f64::consts::TAU * (k as f64) / ((samples - 1) as f64);
             q[joint] = theta;
             [theta, yoshikawa(&planar_jacobian(lengths, &q))]
         })

@@ -43,14 +43,22 @@ fn two_link_singular_values_are_the_golden_ratio() {
     assert_relative_eq!(f.semi_axes[0], 1.0 / phi, epsilon = 1e-12);
     assert_relative_eq!(f.semi_axes[1], phi, epsilon = 1e-12);
     let e = m.velocity_ellipsoid().ellipse().unwrap();
-    assert_relative_eq!(e.area(), std::f64::consts::PI * m.yoshikawa, epsilon = 1e-12);
+    assert_relative_eq!(
+        e.area(),
+        std::f64::consts::PI * m.yoshikawa,
+        epsilon = 1e-12
+    );
 }
 
 /// Salisbury & Craig's isotropic 2R arm: l₁ = √2 l₂ at θ₂ = 135°. With θ₁ = 0 the lever arms are
 /// r₀ = (√2/2, √2/2) and r₁ = (−√2/2, √2/2), so the columns ẑ × rᵢ are orthonormal and J Jᵀ = I.
 #[test]
 fn the_isotropic_two_link_arm_has_a_round_ellipse() {
-    let m = analyze(&planar_jacobian(&[2f64.sqrt(), 1.0], &[deg(20.0), deg(135.0)])).unwrap();
+    let m = analyze(&planar_jacobian(
+        &[2f64.sqrt(), 1.0],
+        &[deg(20.0), deg(135.0)],
+    ))
+    .unwrap();
     assert_relative_eq!(m.isotropy, 1.0, epsilon = 1e-12);
     assert_relative_eq!(m.condition_number, 1.0, epsilon = 1e-12);
     assert_relative_eq!(m.yoshikawa, 1.0, epsilon = 1e-12);
@@ -85,7 +93,11 @@ fn stretched_upwards_is_singular_with_a_radial_singular_direction() {
 /// Homework 16, third part: two joints at 180° and one at 0 fold the links onto one line: singular.
 #[test]
 fn two_joints_at_180_degrees_fold_the_arm_onto_a_line() {
-    for q in [[180.0, 180.0, 0.0], [180.0, 0.0, 180.0], [0.0, 180.0, 180.0]] {
+    for q in [
+        [180.0, 180.0, 0.0],
+        [180.0, 0.0, 180.0],
+        [0.0, 180.0, 180.0],
+    ] {
         let q: Vec<f64> = q.iter().map(|&d| deg(d)).collect();
         let m = analyze(&planar_jacobian(&[1.0; 3], &q)).unwrap();
         assert_eq!(m.yoshikawa, 0.0, "q = {q:?}");
@@ -119,10 +131,14 @@ fn three_link_forward_kinematics() {
 fn sweep_of_the_elbow() {
     let sweep = planar_sweep(&[1.0, 0.5], &[0.3, 0.0], 1, 361);
     assert_eq!(sweep.len(), 361);
-    let (best_theta, best_w) = sweep
-        .iter()
-        .map(|p| (p[0], p[1]))
-        .fold((0.0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+    let (best_theta, best_w) =
+        sweep
+            .iter()
+            .map(|p| (p[0], p[1]))
+            .fold(
+                (0.0, f64::NEG_INFINITY),
+                |a, b| if b.1 > a.1 { b } else { a },
+            );
     assert_relative_eq!(best_w, 0.5, epsilon = 1e-12);
     assert_relative_eq!(best_theta.abs(), deg(90.0), epsilon = 1e-9);
     assert_eq!(sweep[180][1], 0.0, "θ₂ = 0 is singular");
@@ -132,7 +148,17 @@ fn sweep_of_the_elbow() {
 /// √det(J Jᵀ) is 0 for a tall J (more task dimensions than joints) and for a zero J.
 #[test]
 fn degenerate_shapes() {
-    assert_eq!(yoshikawa(&DMatrix::from_row_slice(3, 2, &[1.0, 0.0, 0.0, 1.0, 1.0, 1.0])), 0.0);
+    assert_eq!(
+        yoshikawa(&DMatrix::from_row_slice(
+            3,
+            2,
+            &[1.0, 0.0, 0.0, 1.0, 1.0, 1.0]
+        )),
+        0.0
+    );
     assert_eq!(yoshikawa(&DMatrix::zeros(2, 2)), 0.0);
-    assert!(yoshikawa(&DMatrix::zeros(0, 2)).is_nan(), "no task space: no number");
+    assert!(
+        yoshikawa(&DMatrix::zeros(0, 2)).is_nan(),
+        "no task space: no number"
+    );
 }

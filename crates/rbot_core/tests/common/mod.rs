@@ -3,7 +3,10 @@
 //!
 //! Each check returns `Err(description)` on failure so that both drivers can report the inputs.
 
-#![allow(dead_code, reason = "each test binary uses a subset of the shared checks")]
+#![allow(
+    dead_code,
+    reason = "each test binary uses a subset of the shared checks"
+)]
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rbot_core::kinematics::{planar_fk, planar_jacobian, planar_joint_positions};
@@ -66,7 +69,10 @@ pub fn jacobian_matches_finite_differences(lengths: &[f64], q: &[f64]) -> Result
         for (row, fd_value) in fd.iter().enumerate() {
             let err = (j[(row, col)] - fd_value).abs();
             ensure(err < 1e-6, || {
-                format!("J[{row},{col}] = {} but finite difference {fd_value} (l = {lengths:?}, q = {q:?})", j[(row, col)])
+                format!(
+                    "J[{row},{col}] = {} but finite difference {fd_value} (l = {lengths:?}, q = {q:?})",
+                    j[(row, col)]
+                )
             })?;
         }
     }
@@ -74,19 +80,27 @@ pub fn jacobian_matches_finite_differences(lengths: &[f64], q: &[f64]) -> Result
 }
 
 /// Column j of the Jacobian is ẑ × (p_tip − p_j), and the tip of `planar_fk` is the last joint position.
-pub fn jacobian_columns_are_perpendicular_lever_arms(lengths: &[f64], q: &[f64]) -> Result<(), String> {
+pub fn jacobian_columns_are_perpendicular_lever_arms(
+    lengths: &[f64],
+    q: &[f64],
+) -> Result<(), String> {
     let points = planar_joint_positions(lengths, q);
     let (x, y, phi) = planar_fk(lengths, q);
     let tip = points[points.len() - 1];
-    ensure((tip.0 - x).abs() < 1e-12 && (tip.1 - y).abs() < 1e-12, || {
-        format!("tip {tip:?} ≠ fk ({x}, {y})")
+    ensure(
+        (tip.0 - x).abs() < 1e-12 && (tip.1 - y).abs() < 1e-12,
+        || format!("tip {tip:?} ≠ fk ({x}, {y})"),
+    )?;
+    ensure((phi - q.iter().sum::<f64>()).abs() < 1e-12, || {
+        format!("φ = {phi} ≠ Σθ")
     })?;
-    ensure((phi - q.iter().sum::<f64>()).abs() < 1e-12, || format!("φ = {phi} ≠ Σθ"))?;
     let j = planar_jacobian(lengths, q);
     for (col, p) in points.iter().take(q.len()).enumerate() {
         let (rx, ry) = (tip.0 - p.0, tip.1 - p.1);
         let err = (j[(0, col)] + ry).abs() + (j[(1, col)] - rx).abs();
-        ensure(err < 1e-9, || format!("column {col} is not ẑ × r: error {err}"))?;
+        ensure(err < 1e-9, || {
+            format!("column {col} is not ẑ × r: error {err}")
+        })?;
     }
     Ok(())
 }
@@ -103,8 +117,12 @@ pub fn ellipse_axes_are_singular_values(lengths: &[f64], q: &[f64]) -> Result<()
         let u: DVector<f64> = ellipse.axes.column(i).into_owned();
         let sigma = m.singular_values[i];
         let residual = (&jjt * &u - &u * (sigma * sigma)).norm();
-        ensure(residual < 1e-9 * scale, || format!("axis {i}: ‖JJᵀu − σ²u‖ = {residual}"))?;
-        ensure((u.norm() - 1.0).abs() < 1e-12, || format!("axis {i} not unit"))?;
+        ensure(residual < 1e-9 * scale, || {
+            format!("axis {i}: ‖JJᵀu − σ²u‖ = {residual}")
+        })?;
+        ensure((u.norm() - 1.0).abs() < 1e-12, || {
+            format!("axis {i} not unit")
+        })?;
     }
     let mut eigen: Vec<f64> = SymmetricEigen::new(jjt.clone())
         .eigenvalues
@@ -116,19 +134,35 @@ pub fn ellipse_axes_are_singular_values(lengths: &[f64], q: &[f64]) -> Result<()
         // Square roots of eigenvalues lose accuracy near zero: compare on the scale of σ₁.
         let err = (eigen[i] - m.singular_values[i]).abs();
         ensure(err < 1e-7 * m.singular_values[0].max(1.0), || {
-            format!("σ{} = {} but √λ = {}", i + 1, m.singular_values[i], eigen[i])
+            format!(
+                "σ{} = {} but √λ = {}",
+                i + 1,
+                m.singular_values[i],
+                eigen[i]
+            )
         })?;
         let semi = ellipse.semi_axes[i];
-        let expected = if i < m.rank { m.singular_values[i] } else { 0.0 };
-        ensure(semi == expected, || format!("semi-axis {i} = {semi}, σ = {expected}"))?;
+        let expected = if i < m.rank {
+            m.singular_values[i]
+        } else {
+            0.0
+        };
+        ensure(semi == expected, || {
+            format!("semi-axis {i} = {semi}, σ = {expected}")
+        })?;
     }
     let orthogonality = (ellipse.axes.transpose() * &ellipse.axes - DMatrix::identity(2, 2)).norm();
-    ensure(orthogonality < 1e-12, || format!("axes not orthonormal: {orthogonality}"))
+    ensure(orthogonality < 1e-12, || {
+        format!("axes not orthonormal: {orthogonality}")
+    })
 }
 
 /// Yoshikawa's measure equals √det(J Jᵀ) and the Cauchy–Binet sum Σ_{i<j} (rᵢ × rⱼ)² with rᵢ the lever
 /// arm of joint i — a formula independent of the SVD.
-pub fn yoshikawa_matches_determinant_and_cauchy_binet(lengths: &[f64], q: &[f64]) -> Result<(), String> {
+pub fn yoshikawa_matches_determinant_and_cauchy_binet(
+    lengths: &[f64],
+    q: &[f64],
+) -> Result<(), String> {
     let j = planar_jacobian(lengths, q);
     let w = yoshikawa(&j);
     let det = (&j * j.transpose()).determinant().max(0.0).sqrt();
@@ -148,25 +182,41 @@ pub fn yoshikawa_matches_determinant_and_cauchy_binet(lengths: &[f64], q: &[f64]
     let cauchy_binet = sum.sqrt();
     let scale: f64 = lengths.iter().sum::<f64>().powi(2);
     ensure(w.is_finite() && w >= 0.0, || format!("w = {w}"))?;
-    ensure((w - det).abs() < 1e-6 * scale, || format!("w = {w}, √det(JJᵀ) = {det}"))?;
-    ensure((w - cauchy_binet).abs() < 1e-9 * scale, || format!("w = {w}, Cauchy–Binet = {cauchy_binet}"))
+    ensure((w - det).abs() < 1e-6 * scale, || {
+        format!("w = {w}, √det(JJᵀ) = {det}")
+    })?;
+    ensure((w - cauchy_binet).abs() < 1e-9 * scale, || {
+        format!("w = {w}, Cauchy–Binet = {cauchy_binet}")
+    })
 }
 
 /// κ ≥ 1, isotropy ∈ [0, 1], κ · isotropy = 1 when regular; w, κ and isotropy do not depend on θ₁
 /// (turning the whole arm about its base does not change its shape).
-pub fn measures_are_consistent_and_base_invariant(lengths: &[f64], q: &[f64]) -> Result<(), String> {
+pub fn measures_are_consistent_and_base_invariant(
+    lengths: &[f64],
+    q: &[f64],
+) -> Result<(), String> {
     let m = analyze(&planar_jacobian(lengths, q)).map_err(|e| e.to_string())?;
-    ensure((0.0..=1.0).contains(&m.isotropy), || format!("isotropy {}", m.isotropy))?;
-    ensure(m.condition_number >= 1.0, || format!("κ = {}", m.condition_number))?;
+    ensure((0.0..=1.0).contains(&m.isotropy), || {
+        format!("isotropy {}", m.isotropy)
+    })?;
+    ensure(m.condition_number >= 1.0, || {
+        format!("κ = {}", m.condition_number)
+    })?;
     if !m.is_singular() {
-        ensure((m.condition_number * m.isotropy - 1.0).abs() < 1e-9, || "κ·isotropy ≠ 1".into())?;
+        ensure((m.condition_number * m.isotropy - 1.0).abs() < 1e-9, || {
+            "κ·isotropy ≠ 1".into()
+        })?;
     }
     let mut turned = q.to_vec();
     turned[0] += 1.234;
     let t = analyze(&planar_jacobian(lengths, &turned)).map_err(|e| e.to_string())?;
     let scale: f64 = lengths.iter().sum::<f64>().powi(2);
     ensure((t.yoshikawa - m.yoshikawa).abs() < 1e-9 * scale, || {
-        format!("w changed under a base rotation: {} → {}", m.yoshikawa, t.yoshikawa)
+        format!(
+            "w changed under a base rotation: {} → {}",
+            m.yoshikawa, t.yoshikawa
+        )
     })?;
     ensure(
         (t.singular_values.clone() - m.singular_values.clone()).norm() < 1e-9 * scale,
@@ -175,14 +225,30 @@ pub fn measures_are_consistent_and_base_invariant(lengths: &[f64], q: &[f64]) ->
 }
 
 /// With every joint after the first at 0 or π all links are collinear: rank 1, w exactly 0, κ = ∞.
-pub fn collinear_poses_are_exactly_singular(lengths: &[f64], theta1: f64, folds: &[bool]) -> Result<(), String> {
+pub fn collinear_poses_are_exactly_singular(
+    lengths: &[f64],
+    theta1: f64,
+    folds: &[bool],
+) -> Result<(), String> {
     let mut q = vec![theta1];
-    q.extend(folds.iter().map(|&f| if f { std::f64::consts::PI } else { 0.0 }));
+    q.extend(
+        folds
+            .iter()
+            .map(|&f| if f { std::f64::consts::PI } else { 0.0 }),
+    );
     let q = &q[..lengths.len()];
     let m = analyze(&planar_jacobian(lengths, q)).map_err(|e| e.to_string())?;
-    ensure(m.yoshikawa == 0.0, || format!("w = {} at collinear pose {q:?}", m.yoshikawa))?;
-    ensure(m.is_singular(), || format!("rank {} at collinear pose", m.rank))?;
-    ensure(m.condition_number == f64::INFINITY, || "κ finite at a singularity".into())?;
+    ensure(m.yoshikawa == 0.0, || {
+        format!("w = {} at collinear pose {q:?}", m.yoshikawa)
+    })?;
+    ensure(m.is_singular(), || {
+        format!("rank {} at collinear pose", m.rank)
+    })?;
+    ensure(m.condition_number == f64::INFINITY, || {
+        "κ finite at a singularity".into()
+    })?;
     ensure(m.isotropy == 0.0, || "isotropy ≠ 0 at a singularity".into())?;
-    ensure(!m.yoshikawa.is_nan() && !m.isotropy.is_nan(), || "NaN at a singularity".into())
+    ensure(!m.yoshikawa.is_nan() && !m.isotropy.is_nan(), || {
+        "NaN at a singularity".into()
+    })
 }

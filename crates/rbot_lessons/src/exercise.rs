@@ -1,0 +1,125 @@
+//! Self-checking exercises: the student answers, the lesson checks with `rbot_core`.
+
+use egui::{RichText, Ui};
+
+/// The verdict on an answer.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Feedback {
+    /// Right, with an explanation.
+    Correct(String),
+    /// Wrong, with a hint (never the bare answer).
+    Incorrect(String),
+    /// The answer could not be read (e.g. not a number).
+    Invalid(String),
+}
+
+impl Feedback {
+    /// `true` for [`Feedback::Correct`].
+    pub fn is_correct(&self) -> bool {
+        matches!(self, Self::Correct(_))
+    }
+}
+
+/// State of one exercise: the typed answer and the last verdict.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ExerciseState {
+    /// What the student typed (for numeric exercises).
+    pub input: String,
+    /// The verdict of the last check, cleared when the input changes.
+    pub feedback: Option<Feedback>,
+}
+
+/// Parses a typed number, accepting a trailing degree sign and a comma as decimal separator.
+pub fn parse_answer(input: &str) -> Option<f64> {
+    let cleaned = input.trim().trim_end_matches('°').trim().replace(',', ".");
+    cleaned.parse::<f64>().ok().filter(|v| v.is_finite())
+}
+
+/// An exercise answered by typing a number: prompt, text box, "Check" button, verdict.
+/// `check` is called with the parsed number when the student presses Check (or Enter).
+pub fn numeric_exercise_ui(
+    ui: &mut Ui,
+    title: &str,
+    prompt: &str,
+    unit: &str,
+    state: &mut ExerciseState,
+    check: impl FnOnce(f64) -> Feedback,
+) {
+    ui.group(|ui| {
+        ui.set_width(ui.available_width());
+        ui.label(RichText::new(title).strong());
+        ui.label(prompt);
+        let mut submitted = false;
+        ui.horizontal(|ui| {
+            let edit = ui.add(
+                egui::TextEdit::singleline(&mut state.input)
+                    .desired_width(90.0)
+                    .hint_text("answer"),
+            );
+            let edit = edit.labelled_by(ui.label(unit).id);
+            if edit.changed() {
+                state.feedback = None;
+            }
+            if edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+                submitted = true;
+            }
+            if ui.button(format!("Check {title}")).clicked() {
+                submitted = true;
+            }
+        });
+        if submitted {
+            state.feedback = Some(match parse_answer(&state.input) {
+                Some(v) => check(v),
+                None => Feedback::Invalid(format!("“{}” is not a number.", state.input.trim())),
+            });
+        }
+        feedback_ui(ui, state.feedback.as_ref());
+    });
+}
+
+/// An exercise answered by putting the lesson into some state, then pressing "Check".
+pub fn state_exercise_ui(
+    ui: &mut Ui,
+    title: &str,
+    prompt: &str,
+    state: &mut ExerciseState,
+    check: impl FnOnce() -> Feedback,
+) {
+    ui.group(|ui| {
+        ui.set_width(ui.available_width());
+        ui.label(RichText::new(title).strong());
+        ui.label(prompt);
+        if ui.button(format!("Check {title}")).clicked() {
+            state.feedback = Some(check());
+        }
+        feedback_ui(ui, state.feedback.as_ref());
+    });
+}
+
+fn feedback_ui(ui: &mut Ui, feedback: Option<&Feedback>) {
+    let Some(feedback) = feedback else { return };
+    let (text, color) = match feedback {
+        Feedback::Correct(t) => (
+            format!("✔ Correct. {t}"),
+            egui::Color32::from_rgb(60, 170, 90),
+        ),
+        Feedback::Incorrect(t) => (format!("✘ Not yet. {t}"), ui.visuals().warn_fg_color),
+        Feedback::Invalid(t) => (format!("? {t}"), ui.visuals().error_fg_color),
+    };
+    ui.label(RichText::new(text).color(color));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn answers_are_read_leniently_but_not_wrongly() {
+        assert_eq!(parse_answer(" 90° "), Some(90.0));
+        assert_eq!(parse_answer("2,236"), Some(2.236));
+        assert_eq!(parse_answer("-1e-3"), Some(-0.001));
+        assert_eq!(parse_answer("ninety"), None);
+        assert_eq!(parse_answer("NaN"), None);
+        assert_eq!(parse_answer(""), None);
+    }
+}

@@ -1,0 +1,70 @@
+//! Number formatting for display: readable at ordinary sizes, honest at extreme ones.
+
+/// Formats `x` with about `significant` significant digits: plain notation for magnitudes in
+/// [10⁻³, 10⁵), scientific otherwise, and `0`, `∞`, `−∞`, `NaN` spelled out (a `NaN` is shown, not
+/// hidden).
+///
+/// ```
+/// use rbot_lessons::format::number;
+/// assert_eq!(number(1.0, 4), "1.000");
+/// assert_eq!(number(-0.61803, 3), "-0.618");
+/// assert_eq!(number(1.2e-17, 3), "1.20e-17");
+/// assert_eq!(number(0.0, 3), "0");
+/// assert_eq!(number(f64::INFINITY, 3), "∞");
+/// assert_eq!(number(f64::NAN, 3), "NaN");
+/// ```
+pub fn number(x: f64, significant: usize) -> String {
+    let significant = significant.clamp(1, 17);
+    if x.is_nan() {
+        return "NaN".to_owned();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 {
+            "∞".to_owned()
+        } else {
+            "−∞".to_owned()
+        };
+    }
+    if x == 0.0 {
+        return "0".to_owned();
+    }
+    let magnitude = x.abs();
+    if (1e-3..1e5).contains(&magnitude) {
+        // Digits before the decimal point: floor(log10) + 1 (≤ 5 here).
+        let int_digits = magnitude.log10().floor() as i32 + 1;
+        let decimals = usize::try_from((significant as i32 - int_digits).max(0)).unwrap_or(0);
+        format!("{x:.decimals$}")
+    } else {
+        let decimals = significant - 1;
+        format!("{x:.decimals$e}")
+    }
+}
+
+/// An angle in radians shown in degrees with one decimal and the degree sign: `90.0°`.
+pub fn degrees(rad: f64) -> String {
+    if rad.is_finite() {
+        format!("{:.1}°", rad.to_degrees())
+    } else {
+        number(rad, 3)
+    }
+}
+
+/// Fixed-point with `decimals` decimals, right-aligned to 8 characters, `-0.000` written as `0.000`;
+/// non-finite values spelled out as in [`number`].
+///
+/// ```
+/// use rbot_lessons::format::fixed;
+/// assert_eq!(fixed(1.1e-16, 3), "   0.000");
+/// assert_eq!(fixed(-0.0000001, 3), "   0.000");
+/// assert_eq!(fixed(-2.2204, 3), "  -2.220");
+/// ```
+pub fn fixed(x: f64, decimals: usize) -> String {
+    if !x.is_finite() {
+        return format!("{:>8}", number(x, 3));
+    }
+    let mut s = format!("{x:.decimals$}");
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s.remove(0);
+    }
+    format!("{s:>8}")
+}

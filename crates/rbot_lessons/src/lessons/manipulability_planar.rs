@@ -1,0 +1,1163 @@
+//! Lesson `manipulability_planar`: joint sliders and the manipulability ellipse of planar 2R and 3R
+//! arms (chapter 4, singularities and the manipulability ellipsoid; homework 16 of the notes).
+//!
+//! URL parameters: `robot=2r|3r`, `l=` link lengths, `q=` joint angles in degrees, `ellipse=velocity|
+//! force|both|none`, `fscale=` force-ellipse drawing scale, `sweep=` the joint swept in the plot
+//! (1-based), `workspace=0|1`, `view=cx,cy,half_extent` (the 2D camera, only when moved).
+
+use std::ops::RangeInclusive;
+
+use egui::{Align2, RichText, Slider, Stroke, Ui, Vec2 as EVec2};
+use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
+use rbot_core::errata;
+use rbot_core::kinematics::PlanarArm;
+use rbot_core::manipulability::{PlanarReport, planar_report, planar_sweep};
+use rbot_scene::glam::Vec2;
+use rbot_scene::palette::Palette;
+use rbot_scene::{Camera2d, View2d};
+
+use crate::exercise::{ExerciseState, Feedback, numeric_exercise_ui, state_exercise_ui};
+use crate::format;
+use crate::url_state::{ParamIssue, Query, format_list, format_number, parse_list, parse_number};
+use crate::widgets::{Notice, matrix_ui, notice_ui, value_row};
+use crate::{Chapter, Lesson};
+
+/// The lesson id (URL slug, snapshot name).
+pub const ID: &str = "manipulability_planar";
+
+/// Allowed link lengths (sliders and URL).
+pub const LENGTH_RANGE: RangeInclusive<f64> = 0.1..=3.0;
+/// Allowed joint angles in degrees (sliders and URL).
+pub const ANGLE_RANGE_DEG: RangeInclusive<f64> = -180.0..=180.0;
+/// Allowed force-ellipse drawing scale.
+pub const FORCE_SCALE_RANGE: RangeInclusive<f64> = 0.05..=5.0;
+/// Isotropy below which the lesson warns that the arm is close to a singularity (κ > 20).
+pub const NEAR_SINGULAR_ISOTROPY: f64 = 0.05;
+/// Samples in the sweep plot (one per degree, both ends included).
+const SWEEP_SAMPLES: usize = 361;
+
+/// Which planar arm is shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Robot {
+    /// Two revolute joints.
+    TwoR,
+    /// Three revolute joints (the arm of homework 16).
+    ThreeR,
+}
+
+impl Robot {
+    /// URL value.
+    pub fn slug(self) -> &'static str {
+        match self {
+            Self::TwoR => "2r",
+            Self::ThreeR => "3r",
+        }
+    }
+
+    /// Parses a URL value.
+    pub fn from_slug(s: &str) -> Option<Self> {
+        match s.to_ascii_lowercase().as_str() {
+            "2r" => Some(Self::TwoR),
+            "3r" => Some(Self::ThreeR),
+            _ => None,
+        }
+    }
+
+    /// Number of joints.
+    pub fn dof(self) -> usize {
+        match self {
+            Self::TwoR => 2,
+            Self::ThreeR => 3,
+        }
+    }
+
+    /// Name shown in the UI.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::TwoR => "2R arm",
+            Self::ThreeR => "3R arm",
+        }
+    }
+
+    fn index(self) -> usize {
+        match self {
+            Self::TwoR => 0,
+            Self::ThreeR => 1,
+        }
+    }
+
+    fn default_arm(self) -> ArmState {
+        match self {
+            Self::TwoR => ArmState {
+                lengths: vec![1.0, 1.0],
+                q_rad: vec![30f64.to_radians(), 60f64.to_radians()],
+            },
+            Self::ThreeR => ArmState {
+                lengths: vec![1.0, 1.0, 1.0],
+                q_rad: vec![20f64.to_radians(), 50f64.to_radians(), 40f64.to_radians()],
+            },
+        }
+    }
+}
+
+/// Which ellipse(s) to draw at the tip.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EllipseMode {
+    /// The velocity ellipse only.
+    Velocity,
+    /// The force ellipse only.
+    Force,
+    /// Both.
+    Both,
+    /// Neither.
+    None,
+}
+
+impl EllipseMode {
+    const ALL: [Self; 4] = [Self::Velocity, Self::Force, Self::Both, Self::None];
+
+    fn slug(self) -> &'static str {
+        match self {
+            Self::Velocity => "velocity",
+            Self::Force => "force",
+            Self::Both => "both",
+            Self::None => "none",
+        }
+    }
+
+    fn label(self) -> &'static str {
+        match self {
+            Self::Velocity => "Velocity",
+            Self::Force => "Force",
+            Self::Both => "Both",
+            Self::None => "None",
+        }
+    }
+
+    fn velocity(self) -> bool {
+        matches!(self, Self::Velocity | Self::Both)
+    }
+
+    fn force(self) -> bool {
+        matches!(self, Self::Force | Self::Both)
+    }
+}
+
+/// Link lengths and joint angles of one arm.
+#[derive(Clone, Debug, PartialEq)]
+struct ArmState {
+    lengths: Vec<f64>,
+    q_rad: Vec<f64>,
+}
+
+/// The lesson state; see the [module documentation](self) for its URL form.
+#[derive(Clone, Debug)]
+pub struct ManipulabilityPlanar {
+    /// The arm shown.
+    robot: Robot,
+    /// State of the 2R and the 3R arm (switching keeps each arm's pose).
+    arms: [ArmState; 2],
+    /// Which ellipses are drawn.
+    ellipse: EllipseMode,
+    /// Drawing scale of the force ellipse (its semi-axes are 1/σ, in a different unit than lengths).
+    force_scale: f64,
+    /// Draw the workspace boundary circles.
+    show_workspace: bool,
+    /// Joint swept in the plot, 0-based.
+    sweep_joint: usize,
+    /// The 2D camera; `None` follows the home view (fitted to the arm's reach).
+    camera: Option<Camera2d>,
+    /// Exercise answers and verdicts.
+    exercises: [ExerciseState; 3],
+    /// Joint whose slider is hovered (highlighted in the scene and in J); not part of the state.
+    hovered_joint: Option<usize>,
+}
+
+impl Default for ManipulabilityPlanar {
+    fn default() -> Self {
+        Self {
+            robot: Robot::ThreeR,
+            arms: [Robot::TwoR.default_arm(), Robot::ThreeR.default_arm()],
+            ellipse: EllipseMode::Velocity,
+            force_scale: 0.5,
+            show_workspace: true,
+            sweep_joint: 1,
+            camera: None,
+            exercises: Default::default(),
+            hovered_joint: None,
+        }
+    }
+}
+
+impl ManipulabilityPlanar {
+    /// The current robot.
+    pub fn robot(&self) -> Robot {
+        self.robot
+    }
+
+    /// Link lengths of the current arm.
+    pub fn lengths(&self) -> &[f64] {
+        &self.arms[self.robot.index()].lengths
+    }
+
+    /// Joint angles of the current arm, radians.
+    pub fn joint_angles_rad(&self) -> &[f64] {
+        &self.arms[self.robot.index()].q_rad
+    }
+
+    /// Sets the joint angles of the current arm (radians); wrong lengths or non-finite values are
+    /// ignored.
+    pub fn set_joint_angles_rad(&mut self, q: &[f64]) {
+        let arm = &mut self.arms[self.robot.index()];
+        if q.len() == arm.q_rad.len() && q.iter().all(|a| a.is_finite()) {
+            arm.q_rad = q.to_vec();
+        }
+    }
+
+    /// Forward kinematics, Jacobian and manipulability at the current state.
+    ///
+    /// # Errors
+    /// Only if the state holds a non-finite number, which the controls and the URL parser prevent.
+    pub fn report(&self) -> Result<PlanarReport, String> {
+        let arm = &self.arms[self.robot.index()];
+        let planar = PlanarArm::new(arm.lengths.clone()).map_err(|e| e.to_string())?;
+        planar
+            .check_configuration(&arm.q_rad)
+            .map_err(|e| e.to_string())?;
+        planar_report(&arm.lengths, &arm.q_rad).map_err(|e| e.to_string())
+    }
+
+    fn home_camera(&self) -> Camera2d {
+        let reach: f64 = self.lengths().iter().sum();
+        Camera2d::new(Vec2::ZERO, (1.6 * reach) as f32)
+    }
+
+    fn arm_mut(&mut self) -> &mut ArmState {
+        &mut self.arms[self.robot.index()]
+    }
+
+    fn set_pose_deg(&mut self, q_deg: &[f64]) {
+        let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
+        self.set_joint_angles_rad(&q);
+    }
+
+    // ---- UI -------------------------------------------------------------------------------------
+
+    fn intro_ui(ui: &mut Ui) {
+        ui.label(
+            "Each joint adds one column to the Jacobian J: the velocity the tip gets when that joint \
+             alone turns at 1 rad/s. Limit the joint speeds to ‖θ̇‖ ≤ 1 and the tip velocities you can \
+             reach fill an ellipse whose half-axes are the singular values σ of J. A large, round \
+             ellipse means the tip moves easily in every direction; a thin one means one direction is \
+             hard; a collapsed one is a singularity.",
+        );
+    }
+
+    fn controls_ui(&mut self, ui: &mut Ui) {
+        ui.spacing_mut().slider_width = (ui.available_width() - 150.0).clamp(100.0, 220.0);
+        ui.horizontal(|ui| {
+            ui.label("Robot:");
+            for robot in [Robot::TwoR, Robot::ThreeR] {
+                if ui
+                    .selectable_label(self.robot == robot, robot.name())
+                    .clicked()
+                {
+                    self.robot = robot;
+                    self.sweep_joint = self.sweep_joint.min(robot.dof() - 1);
+                }
+            }
+        });
+
+        ui.add_space(4.0);
+        ui.label(RichText::new("Link lengths").strong());
+        let dof = self.robot.dof();
+        for i in 0..dof {
+            let arm = self.arm_mut();
+            ui.add(
+                Slider::new(&mut arm.lengths[i], LENGTH_RANGE)
+                    .text(format!("l{}", i + 1))
+                    .suffix(" m")
+                    .max_decimals(3),
+            );
+        }
+
+        ui.add_space(4.0);
+        ui.label(RichText::new("Joint angles").strong());
+        self.hovered_joint = None;
+        for i in 0..dof {
+            let mut deg = self.joint_angles_rad()[i].to_degrees();
+            let response = ui.add(
+                Slider::new(&mut deg, ANGLE_RANGE_DEG)
+                    .text(format!("θ{}", i + 1))
+                    .suffix("°")
+                    .max_decimals(2),
+            );
+            if response.changed() && deg.is_finite() {
+                self.arm_mut().q_rad[i] = deg.to_radians();
+            }
+            if response.hovered() || response.dragged() {
+                self.hovered_joint = Some(i);
+            }
+        }
+
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Poses:");
+            let stretched: Vec<f64> = vec![0.0; dof];
+            if ui
+                .button("Stretched")
+                .on_hover_text("Every joint at 0°: the arm points along x")
+                .clicked()
+            {
+                self.set_pose_deg(&stretched);
+            }
+            let mut folded = vec![0.0; dof];
+            folded[1] = 180.0;
+            if ui
+                .button("Folded")
+                .on_hover_text("θ2 = 180°: the second link folds back onto the first")
+                .clicked()
+            {
+                self.set_pose_deg(&folded);
+            }
+            let mut elbow = vec![0.0; dof];
+            elbow[1] = 90.0;
+            if ui
+                .button("Elbow 90°")
+                .on_hover_text("θ2 = 90°, all other joints at 0°")
+                .clicked()
+            {
+                self.set_pose_deg(&elbow);
+            }
+            if ui
+                .button("Reset")
+                .on_hover_text("Back to this lesson's starting state")
+                .clicked()
+            {
+                self.reset();
+            }
+        });
+
+        ui.add_space(4.0);
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Ellipse:");
+            for mode in EllipseMode::ALL {
+                ui.selectable_value(&mut self.ellipse, mode, mode.label());
+            }
+        });
+        if self.ellipse.force() {
+            ui.add(
+                Slider::new(&mut self.force_scale, FORCE_SCALE_RANGE)
+                    .logarithmic(true)
+                    .text("force scale")
+                    .max_decimals(2),
+            )
+            .on_hover_text(
+                "The force ellipse has semi-axes 1/σ (force per unit joint torque), a different unit \
+                 than lengths, so it is drawn at this scale.",
+            );
+        }
+        ui.checkbox(&mut self.show_workspace, "Show workspace boundary");
+    }
+
+    fn values_ui(&self, ui: &mut Ui, report: &PlanarReport) {
+        let m = &report.manipulability;
+        let tip = report.joint_positions.last().copied().unwrap_or((0.0, 0.0));
+        let phi: f64 = self.joint_angles_rad().iter().sum();
+
+        ui.label(RichText::new("Tip").strong());
+        egui::Grid::new("mp_tip").num_columns(2).show(ui, |ui| {
+            value_row(
+                ui,
+                "x",
+                format::fixed(tip.0, 4).trim(),
+                "Tip position along the base x axis (m)",
+            );
+            value_row(
+                ui,
+                "y",
+                format::fixed(tip.1, 4).trim(),
+                "Tip position along the base y axis (m)",
+            );
+            value_row(
+                ui,
+                "φ",
+                &format::degrees(rbot_core::angles::wrap_to_pi(phi)),
+                "Orientation of the last link: θ1 + … + θn, wrapped to (−180°, 180°]",
+            );
+        });
+
+        ui.add_space(4.0);
+        ui.label(RichText::new("Jacobian J (rows ẋ, ẏ; one column per joint)").strong())
+            .on_hover_text(
+                "Column j is the tip velocity when joint j turns at 1 rad/s: ẑ × (p_tip − p_j).",
+            );
+        matrix_ui(ui, "mp_jacobian", &report.jacobian, self.hovered_joint);
+
+        ui.add_space(4.0);
+        ui.label(RichText::new("Manipulability").strong());
+        egui::Grid::new("mp_measures").num_columns(2).show(ui, |ui| {
+            for (i, s) in m.singular_values.iter().enumerate() {
+                let below = i >= m.rank;
+                let text = if below {
+                    format!("{} (rank tolerance: counts as 0)", format::number(*s, 3))
+                } else {
+                    format::number(*s, 4)
+                };
+                value_row(
+                    ui,
+                    &format!("σ{}", i + 1),
+                    &text,
+                    "Singular value of J: a half-axis of the velocity ellipse",
+                );
+            }
+            value_row(
+                ui,
+                "w = √det(J Jᵀ)",
+                &format::number(m.yoshikawa, 4),
+                "Yoshikawa's measure: the product of the singular values, proportional to the ellipse's area",
+            );
+            value_row(
+                ui,
+                "κ = σ1/σ2",
+                &format::number(m.condition_number, 4),
+                "Condition number: 1 for a circle, ∞ at a singularity",
+            );
+            value_row(
+                ui,
+                "isotropy 1/κ",
+                &format::number(m.isotropy, 4),
+                "Isotropy index between 0 (singular) and 1 (round ellipse)",
+            );
+            value_row(ui, "rank J", &m.rank.to_string(), "Numerical rank of J");
+        });
+
+        ui.add_space(4.0);
+        if m.is_singular() {
+            notice_ui(
+                ui,
+                Notice::Warning,
+                "Singular configuration: the joints and the tip lie on one line, so J has rank 1 and no \
+                 joint speeds can move the tip along the red direction — the ellipse has collapsed to a \
+                 segment and w = 0.",
+            );
+        } else if m.isotropy < NEAR_SINGULAR_ISOTROPY {
+            notice_ui(
+                ui,
+                Notice::Warning,
+                &format!(
+                    "Close to a singularity: κ = {}, so moving the tip along the ellipse's short axis needs \
+                     {} times the joint speed that the long axis needs.",
+                    format::number(m.condition_number, 3),
+                    format::number(m.condition_number, 3)
+                ),
+            );
+        } else {
+            notice_ui(
+                ui,
+                Notice::Info,
+                "Regular configuration: the tip can move in every direction.",
+            );
+        }
+    }
+
+    fn scene_ui(&mut self, ui: &mut Ui, report: &PlanarReport, size: EVec2) {
+        let palette = Palette::for_ui(ui);
+        let home = self.home_camera();
+        let mut camera = self.camera.unwrap_or(home);
+        let lengths = self.lengths().to_vec();
+        let reach: f64 = lengths.iter().sum();
+        let inner = PlanarArm::new(lengths.clone()).map_or(0.0, |a| a.inner_reach());
+        let m = &report.manipulability;
+        let points: Vec<Vec2> = report
+            .joint_positions
+            .iter()
+            .map(|&(x, y)| Vec2::new(x as f32, y as f32))
+            .collect();
+        let tip = points.last().copied().unwrap_or(Vec2::ZERO);
+        let ellipse_mode = self.ellipse;
+        let force_scale = self.force_scale as f32;
+        let show_workspace = self.show_workspace;
+        let hovered = self.hovered_joint;
+
+        let (view, ()) = View2d::new(&mut camera, home).size(size).show(ui, |p| {
+            p.grid(40.0, palette.grid, palette.grid_axis);
+            if show_workspace {
+                p.dashed_circle(
+                    Vec2::ZERO,
+                    reach as f32,
+                    Stroke::new(1.0, palette.workspace),
+                    6.0,
+                );
+                if inner > 0.0 {
+                    p.dashed_circle(
+                        Vec2::ZERO,
+                        inner as f32,
+                        Stroke::new(1.0, palette.workspace),
+                        6.0,
+                    );
+                }
+            }
+            p.axes(0.25 * reach as f32, palette.axis_x, palette.axis_y);
+
+            // Ellipses under the arm so the links stay visible.
+            if ellipse_mode.force() {
+                let force = m.force_ellipsoid();
+                if let Some(e) = force.ellipse() {
+                    if e.semi_major.is_finite() {
+                        p.ellipse(
+                            tip,
+                            force_scale * e.semi_major as f32,
+                            force_scale * e.semi_minor as f32,
+                            e.angle() as f32,
+                            palette.force_fill,
+                            Stroke::new(2.0, palette.force),
+                        );
+                    } else {
+                        // Unbounded along the singular direction: the structure holds any force there.
+                        let dir = Vec2::new(e.major_axis.x as f32, e.major_axis.y as f32);
+                        p.line_through(tip, dir, Stroke::new(2.0, palette.force));
+                        if e.semi_minor.is_finite() {
+                            let across = Vec2::new(e.minor_axis.x as f32, e.minor_axis.y as f32);
+                            let half = force_scale * e.semi_minor as f32;
+                            p.segment(
+                                tip - across * half,
+                                tip + across * half,
+                                Stroke::new(2.0, palette.force),
+                            );
+                        }
+                        p.label(
+                            tip + dir * (0.45 * reach as f32),
+                            EVec2::new(62.0, 0.0),
+                            "force ellipse: ∞",
+                            palette.force,
+                        );
+                    }
+                }
+            }
+            if ellipse_mode.velocity() {
+                if let Some(e) = m.velocity_ellipsoid().ellipse() {
+                    p.ellipse(
+                        tip,
+                        e.semi_major as f32,
+                        e.semi_minor as f32,
+                        e.angle() as f32,
+                        palette.velocity_fill,
+                        Stroke::new(2.0, palette.velocity),
+                    );
+                    let major = Vec2::new(e.major_axis.x as f32, e.major_axis.y as f32)
+                        * e.semi_major as f32;
+                    let minor = Vec2::new(e.minor_axis.x as f32, e.minor_axis.y as f32)
+                        * e.semi_minor as f32;
+                    let thin = Stroke::new(1.0, palette.velocity);
+                    p.segment(tip - major, tip + major, thin);
+                    p.segment(tip - minor, tip + minor, thin);
+                }
+            }
+            for d in m.singular_directions() {
+                let dir = Vec2::new(d[0] as f32, d[1] as f32) * (0.3 * reach as f32);
+                let stroke = Stroke::new(2.5, palette.singular);
+                p.arrow(tip, dir, stroke);
+                p.arrow(tip, -dir, stroke);
+            }
+
+            // The arm.
+            p.ground(Vec2::ZERO, 12.0, palette.base);
+            for (k, w) in points.windows(2).enumerate() {
+                let highlighted = hovered == Some(k);
+                let fill = if highlighted {
+                    palette.joint
+                } else {
+                    palette.link
+                };
+                p.link(
+                    w[0],
+                    w[1],
+                    12.0,
+                    fill,
+                    Stroke::new(1.0, palette.link_outline),
+                );
+            }
+            for (k, &pt) in points
+                .iter()
+                .enumerate()
+                .take(points.len().saturating_sub(1))
+            {
+                let r = if hovered == Some(k) { 7.0 } else { 5.0 };
+                p.disc(pt, r, palette.joint, Stroke::new(1.0, palette.link_outline));
+                p.label(
+                    pt,
+                    EVec2::new(-14.0, -14.0),
+                    &format!("θ{}", k + 1),
+                    palette.text,
+                );
+            }
+            p.disc(
+                tip,
+                4.0,
+                palette.tip,
+                Stroke::new(1.0, palette.link_outline),
+            );
+
+            let mut legend = String::new();
+            if ellipse_mode.velocity() {
+                legend.push_str("blue: velocity ellipse, ‖θ̇‖ ≤ 1 rad/s, to scale (m/s)\n");
+            }
+            if ellipse_mode.force() {
+                legend.push_str(&format!(
+                    "orange: force ellipse, ‖τ‖ ≤ 1 N·m, scale ×{}\n",
+                    format_number(f64::from(force_scale), 2)
+                ));
+            }
+            if m.is_singular() {
+                legend.push_str("red: direction the tip cannot move\n");
+            }
+            p.overlay_text(Align2::LEFT_TOP, legend.trim_end(), palette.text);
+        });
+        if let Some(w) = view.hover_world {
+            ui.painter().text(
+                view.response.rect.left_bottom() + EVec2::new(8.0, -8.0),
+                Align2::LEFT_BOTTOM,
+                format!(
+                    "({}, {})",
+                    format_number(f64::from(w.x), 2),
+                    format_number(f64::from(w.y), 2)
+                ),
+                egui::FontId::monospace(12.0),
+                palette.text,
+            );
+        }
+        if view.camera_changed {
+            self.camera = if camera == home { None } else { Some(camera) };
+        }
+    }
+
+    fn plot_ui(&mut self, ui: &mut Ui, height: f32) {
+        let dof = self.robot.dof();
+        ui.horizontal(|ui| {
+            ui.label("Sweep:");
+            for j in 0..dof {
+                ui.selectable_value(&mut self.sweep_joint, j, format!("θ{}", j + 1));
+            }
+            ui.label(RichText::new("(click the plot to set the angle)").weak());
+        });
+        let joint = self.sweep_joint.min(dof - 1);
+        let lengths = self.lengths().to_vec();
+        let q = self.joint_angles_rad().to_vec();
+        let sweep: Vec<[f64; 2]> = planar_sweep(&lengths, &q, joint, SWEEP_SAMPLES)
+            .into_iter()
+            .map(|[theta, w]| [theta.to_degrees(), w])
+            .collect();
+        let current_deg = q[joint].to_degrees();
+        let current_w = rbot_core::manipulability::yoshikawa(
+            &rbot_core::kinematics::planar_jacobian(&lengths, &q),
+        );
+        let palette = Palette::for_ui(ui);
+        let response = Plot::new("mp_sweep_plot")
+            .height(height)
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .allow_boxed_zoom(false)
+            .allow_double_click_reset(false)
+            .include_x(-180.0)
+            .include_x(180.0)
+            .include_y(0.0)
+            .x_axis_label(format!("θ{} (°)", joint + 1))
+            .y_axis_label("w")
+            .show(ui, |plot_ui| {
+                plot_ui.line(
+                    Line::new(format!("w(θ{})", joint + 1), PlotPoints::from(sweep))
+                        .color(palette.velocity)
+                        .width(2.0),
+                );
+                plot_ui.vline(VLine::new("current", current_deg).color(palette.joint));
+                plot_ui.points(
+                    Points::new("pose", vec![[current_deg, current_w]])
+                        .radius(4.0)
+                        .color(palette.joint),
+                );
+                let pressed = plot_ui.response().clicked() || plot_ui.response().dragged();
+                if pressed {
+                    plot_ui.pointer_coordinate()
+                } else {
+                    None
+                }
+            });
+        if let Some(point) = response.inner {
+            let deg = point
+                .x
+                .clamp(*ANGLE_RANGE_DEG.start(), *ANGLE_RANGE_DEG.end());
+            if deg.is_finite() {
+                self.arm_mut().q_rad[joint] = deg.to_radians();
+            }
+        }
+    }
+
+    fn exercises_ui(&mut self, ui: &mut Ui) {
+        let lengths = self.lengths().to_vec();
+        let dof = lengths.len();
+        let q = self.joint_angles_rad().to_vec();
+        let w_at = |q_deg: &[f64]| {
+            let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
+            rbot_core::manipulability::yoshikawa(&rbot_core::kinematics::planar_jacobian(
+                &lengths, &q,
+            ))
+        };
+
+        ui.label(RichText::new("Exercises (homework 16)").strong());
+        let [ex1, ex2, ex3] = &mut self.exercises;
+
+        numeric_exercise_ui(
+            ui,
+            "1",
+            "Hold every joint except θ2 at 0° and vary θ2 between 0° and 180°. At which θ2 is the \
+             ellipse largest (w maximal) for the current link lengths?",
+            "°",
+            ex1,
+            |answer| {
+                if !(0.0..=180.0).contains(&answer) {
+                    return Feedback::Incorrect("Give an angle between 0° and 180°.".to_owned());
+                }
+                let pose = |t2: f64| {
+                    let mut p = vec![0.0; dof];
+                    p[1] = t2;
+                    p
+                };
+                let best = (0..=1800)
+                    .map(|k| w_at(&pose(f64::from(k) * 0.1)))
+                    .fold(0.0, f64::max);
+                let w = w_at(&pose(answer));
+                if best > 0.0 && w >= best * (1.0 - 1e-3) {
+                    Feedback::Correct(format!(
+                        "w({}) = {}, the largest on this sweep. The ellipse is largest when the links \
+                         are closest to perpendicular, and shrinks to a segment at 0° and 180°.",
+                        format::degrees(answer.to_radians()),
+                        format::number(w, 4)
+                    ))
+                } else {
+                    Feedback::Incorrect(format!(
+                        "w = {} there, but the sweep reaches {}. Set θ2 with the slider and watch the plot.",
+                        format::number(w, 4),
+                        format::number(best, 4)
+                    ))
+                }
+            },
+        );
+
+        numeric_exercise_ui(
+            ui,
+            "2",
+            "Set θ1 = 90° and every other joint to 0°. What is w, and what does the ellipse look like?",
+            "w",
+            ex2,
+            |answer| {
+                let mut pose = vec![0.0; dof];
+                pose[0] = 90.0;
+                let w = w_at(&pose);
+                if (answer - w).abs() <= 1e-3 + 1e-2 * w.abs() {
+                    Feedback::Correct(
+                        "The arm is stretched straight up: every column of J is horizontal, the tip \
+                         cannot move along the arm, and the ellipse is a horizontal segment."
+                            .to_owned(),
+                    )
+                } else {
+                    Feedback::Incorrect(
+                        "Press the pose buttons or set the sliders and read w from the table."
+                            .to_owned(),
+                    )
+                }
+            },
+        );
+
+        state_exercise_ui(
+            ui,
+            "3",
+            "Find a singular pose in which the tip is not at full reach (for the 3R arm: two joints at \
+             180°, one at 0°, or any other fold). Pose the arm with the sliders, then press Check.",
+            ex3,
+            || {
+                let Ok(arm) = PlanarArm::new(lengths.clone()) else {
+                    return Feedback::Invalid("The link lengths are not valid.".to_owned());
+                };
+                let Ok((x, y, _)) = arm.fk(&q) else {
+                    return Feedback::Invalid("The joint angles are not valid.".to_owned());
+                };
+                let w = rbot_core::manipulability::yoshikawa(
+                    &rbot_core::kinematics::planar_jacobian(&lengths, &q),
+                );
+                let distance = x.hypot(y);
+                if w != 0.0 {
+                    Feedback::Incorrect(format!(
+                        "w = {} here: this pose is not singular.",
+                        format::number(w, 3)
+                    ))
+                } else if distance >= arm.reach() - 1e-6 {
+                    Feedback::Incorrect(
+                        "Singular, but the arm is fully stretched. Fold a joint back instead."
+                            .to_owned(),
+                    )
+                } else {
+                    Feedback::Correct(format!(
+                        "w = 0 with the tip {} from the base (reach {}): folded links are collinear too.",
+                        format::number(distance, 3),
+                        format::number(arm.reach(), 3)
+                    ))
+                }
+            },
+        );
+    }
+
+    fn errata_ui(&self, ui: &mut Ui) {
+        egui::CollapsingHeader::new("Errata in the notes, §4.5 (checked live)")
+            .id_salt("mp_errata")
+            .show(ui, |ui| {
+                let l = self.lengths();
+                let q = self.joint_angles_rad();
+                ui.label(
+                    RichText::new(
+                        "The first two checks use links 1 and 2 of the current arm; deviations are \
+                         distances from an independent reference.",
+                    )
+                    .weak(),
+                );
+                let checks = [
+                    Some(errata::check_fk_2r(l[0], l[1], q[0], q[1])),
+                    Some(errata::check_jacobian_2r(l[0], l[1], q[0], q[1], 1.0)),
+                    errata::check_ellipsoid(l, q, 64),
+                ];
+                for (erratum, check) in errata::SECTION_4_5.iter().zip(checks) {
+                    ui.group(|ui| {
+                        ui.set_width(ui.available_width());
+                        ui.label(RichText::new(erratum.location).strong());
+                        ui.label(format!("Notes: {}", erratum.notes_say));
+                        ui.label(format!("Correct: {}", erratum.correct));
+                        match check {
+                            Some(c) => {
+                                ui.label(RichText::new(format!(
+                                    "Check ({}): notes' form off by {}, corrected form off by {}.",
+                                    c.what,
+                                    format::number(c.notes_deviation, 3),
+                                    format::number(c.corrected_deviation, 3)
+                                ))
+                                .weak());
+                            }
+                            None => {
+                                ui.label(
+                                    RichText::new(
+                                        "Not checkable at a singular pose (J Jᵀ has no inverse).",
+                                    )
+                                    .weak(),
+                                );
+                            }
+                        }
+                    });
+                }
+            });
+    }
+}
+
+impl Lesson for ManipulabilityPlanar {
+    fn id(&self) -> &'static str {
+        ID
+    }
+
+    fn title(&self) -> &'static str {
+        "Manipulability of planar arms"
+    }
+
+    fn chapter(&self) -> Chapter {
+        Chapter::ManipulatorKinematics
+    }
+
+    fn summary(&self) -> &'static str {
+        "Move the joints of a 2R or 3R arm and watch the velocity and force ellipses, the Jacobian and the \
+         manipulability measures — and what happens at a singularity."
+    }
+
+    fn ui(&mut self, ui: &mut Ui) {
+        let wide = ui.available_width() >= 860.0;
+        if wide {
+            let report = egui::Panel::left("mp_side")
+                .resizable(true)
+                .default_size(370.0)
+                .min_size(300.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical()
+                        .id_salt("mp_side_scroll")
+                        .show(ui, |ui| {
+                            Self::intro_ui(ui);
+                            ui.separator();
+                            self.controls_ui(ui);
+                            ui.separator();
+                            let report = self.report();
+                            match &report {
+                                Ok(r) => self.values_ui(ui, r),
+                                Err(e) => {
+                                    notice_ui(ui, Notice::Error, e);
+                                }
+                            }
+                            ui.separator();
+                            self.exercises_ui(ui);
+                            self.errata_ui(ui);
+                            report
+                        })
+                        .inner
+                })
+                .inner;
+            egui::CentralPanel::no_frame().show(ui, |ui| {
+                let Ok(report) = report else { return };
+                let plot_height = 170.0;
+                let avail = ui.available_size();
+                let scene = EVec2::new(avail.x, (avail.y - plot_height - 36.0).max(200.0));
+                self.scene_ui(ui, &report, scene);
+                self.plot_ui(ui, plot_height);
+            });
+        } else {
+            egui::ScrollArea::vertical()
+                .id_salt("mp_narrow_scroll")
+                .show(ui, |ui| {
+                    Self::intro_ui(ui);
+                    self.controls_ui(ui);
+                    let report = match self.report() {
+                        Ok(r) => r,
+                        Err(e) => {
+                            notice_ui(ui, Notice::Error, &e);
+                            return;
+                        }
+                    };
+                    let width = ui.available_width();
+                    let scene = EVec2::new(width, (0.8 * width).clamp(220.0, 420.0));
+                    self.scene_ui(ui, &report, scene);
+                    self.plot_ui(ui, 150.0);
+                    self.values_ui(ui, &report);
+                    self.exercises_ui(ui);
+                    self.errata_ui(ui);
+                });
+        }
+    }
+
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+
+    fn query_keys(&self) -> &'static [&'static str] {
+        &[
+            "robot",
+            "l",
+            "q",
+            "ellipse",
+            "fscale",
+            "sweep",
+            "workspace",
+            "view",
+        ]
+    }
+
+    fn to_query(&self) -> Vec<(String, String)> {
+        let defaults = Self::default();
+        let mut out = vec![
+            ("robot".to_owned(), self.robot.slug().to_owned()),
+            (
+                "l".to_owned(),
+                format_list(self.lengths().iter().copied(), 4),
+            ),
+            (
+                "q".to_owned(),
+                format_list(self.joint_angles_rad().iter().map(|a| a.to_degrees()), 4),
+            ),
+        ];
+        if self.ellipse != defaults.ellipse {
+            out.push(("ellipse".to_owned(), self.ellipse.slug().to_owned()));
+        }
+        if self.force_scale != defaults.force_scale {
+            out.push(("fscale".to_owned(), format_number(self.force_scale, 4)));
+        }
+        if self.sweep_joint != defaults.sweep_joint {
+            out.push(("sweep".to_owned(), (self.sweep_joint + 1).to_string()));
+        }
+        if self.show_workspace != defaults.show_workspace {
+            out.push((
+                "workspace".to_owned(),
+                u8::from(self.show_workspace).to_string(),
+            ));
+        }
+        if let Some(c) = self.camera {
+            out.push((
+                "view".to_owned(),
+                format_list(
+                    [
+                        f64::from(c.center.x),
+                        f64::from(c.center.y),
+                        f64::from(c.half_extent),
+                    ],
+                    4,
+                ),
+            ));
+        }
+        out
+    }
+
+    fn apply_query(&mut self, query: &Query) -> Vec<ParamIssue> {
+        self.reset();
+        let mut issues = Vec::new();
+        if let Some(v) = query.get("robot") {
+            match Robot::from_slug(v) {
+                Some(r) => self.robot = r,
+                None => issues.push(ParamIssue::new("robot", v, "the robot must be 2r or 3r")),
+            }
+        }
+        let dof = self.robot.dof();
+        if let Some(v) = query.get("l") {
+            match parse_list(v, dof, LENGTH_RANGE) {
+                Ok(l) => self.arm_mut().lengths = l,
+                Err(e) => issues.push(ParamIssue::new("l", v, format!("link lengths (m): {e}"))),
+            }
+        }
+        if let Some(v) = query.get("q") {
+            match parse_list(v, dof, ANGLE_RANGE_DEG) {
+                Ok(q) => self.set_pose_deg(&q),
+                Err(e) => issues.push(ParamIssue::new(
+                    "q",
+                    v,
+                    format!("joint angles (degrees): {e}"),
+                )),
+            }
+        }
+        if let Some(v) = query.get("ellipse") {
+            match EllipseMode::ALL.iter().find(|m| m.slug() == v) {
+                Some(&m) => self.ellipse = m,
+                None => issues.push(ParamIssue::new(
+                    "ellipse",
+                    v,
+                    "must be velocity, force, both or none",
+                )),
+            }
+        }
+        if let Some(v) = query.get("fscale") {
+            match parse_number(v, FORCE_SCALE_RANGE) {
+                Ok(s) => self.force_scale = s,
+                Err(e) => issues.push(ParamIssue::new("fscale", v, e)),
+            }
+        }
+        if let Some(v) = query.get("sweep") {
+            match v.parse::<usize>() {
+                Ok(j) if (1..=dof).contains(&j) => self.sweep_joint = j - 1,
+                _ => issues.push(ParamIssue::new(
+                    "sweep",
+                    v,
+                    format!("must be a joint number from 1 to {dof}"),
+                )),
+            }
+        }
+        if let Some(v) = query.get("workspace") {
+            match v {
+                "1" | "true" => self.show_workspace = true,
+                "0" | "false" => self.show_workspace = false,
+                _ => issues.push(ParamIssue::new("workspace", v, "must be 0 or 1")),
+            }
+        }
+        if let Some(v) = query.get("view") {
+            let extent = f64::from(Camera2d::EXTENT_RANGE.0)..=f64::from(Camera2d::EXTENT_RANGE.1);
+            match parse_list(v, 3, -1e4..=1e4) {
+                Ok(c) if extent.contains(&c[2]) => {
+                    self.camera = Some(Camera2d::new(
+                        Vec2::new(c[0] as f32, c[1] as f32),
+                        c[2] as f32,
+                    ));
+                }
+                Ok(_) => issues.push(ParamIssue::new(
+                    "view",
+                    v,
+                    "the zoom (third number) is out of range",
+                )),
+                Err(e) => issues.push(ParamIssue::new(
+                    "view",
+                    v,
+                    format!("view centre x, y and half extent: {e}"),
+                )),
+            }
+        }
+        issues
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn apply(s: &str) -> (ManipulabilityPlanar, Vec<ParamIssue>) {
+        let mut lesson = ManipulabilityPlanar::default();
+        let (query, mut issues) = Query::parse(s);
+        issues.extend(lesson.apply_query(&query));
+        (lesson, issues)
+    }
+
+    #[test]
+    fn the_issue_example_url_applies() {
+        let (lesson, issues) = apply("lesson=manipulability_planar&robot=3r&q=0,90,0");
+        assert!(issues.is_empty(), "{issues:?}");
+        assert_eq!(lesson.robot(), Robot::ThreeR);
+        let q: Vec<f64> = lesson
+            .joint_angles_rad()
+            .iter()
+            .map(|a| a.to_degrees())
+            .collect();
+        assert!(
+            (q[1] - 90.0).abs() < 1e-12 && q[0] == 0.0 && q[2] == 0.0,
+            "{q:?}"
+        );
+    }
+
+    #[test]
+    fn malformed_parameters_are_reported_and_defaults_kept() {
+        let defaults = ManipulabilityPlanar::default();
+        for (url, name) in [
+            ("robot=4r", "robot"),
+            ("q=0,90", "q"),
+            ("q=0,NaN,0", "q"),
+            ("q=0,1e400,0", "q"),
+            ("q=0,720,0", "q"),
+            ("l=1,1,-1", "l"),
+            ("l=1,1,1e9", "l"),
+            ("ellipse=round", "ellipse"),
+            ("fscale=0", "fscale"),
+            ("sweep=9", "sweep"),
+            ("workspace=maybe", "workspace"),
+            ("view=0,0,0", "view"),
+            ("view=a,b,c", "view"),
+        ] {
+            let (lesson, issues) = apply(url);
+            assert_eq!(issues.len(), 1, "{url}: {issues:?}");
+            assert_eq!(issues[0].name, name, "{url}");
+            assert!(!issues[0].reason.is_empty(), "{url}: a reason is given");
+            if name == "q" || name == "l" {
+                assert_eq!(lesson.lengths(), defaults.lengths(), "{url}");
+                assert_eq!(
+                    lesson.joint_angles_rad(),
+                    defaults.joint_angles_rad(),
+                    "{url}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_2r_url_uses_two_values() {
+        let (lesson, issues) =
+            apply("robot=2r&l=1.5,0.5&q=-45,135&ellipse=both&fscale=1.25&sweep=1&workspace=0");
+        assert!(issues.is_empty(), "{issues:?}");
+        assert_eq!(lesson.lengths(), &[1.5, 0.5]);
+        let round = lesson.to_query();
+        let (again, issues) = apply(&crate::url_state::encode(&round));
+        assert!(issues.is_empty(), "{issues:?}");
+        assert_eq!(again.to_query(), round);
+    }
+
+    #[test]
+    fn report_is_singular_when_stretched() {
+        let (lesson, _) = apply("robot=3r&q=90,0,0");
+        let report = lesson.report().unwrap();
+        assert!(report.manipulability.is_singular());
+        assert_eq!(report.manipulability.yoshikawa, 0.0);
+    }
+}

@@ -1,0 +1,3 @@
+//! One module per lesson.
+
+pub mod manipulability_planar;

@@ -1,0 +1,57 @@
+//! The one list of lessons. Adding a lesson here is all it takes for the app's index, the URL router,
+//! the embed loader and the snapshot test (which loops over this list) to pick it up.
+
+use crate::Lesson;
+use crate::lessons::manipulability_planar::ManipulabilityPlanar;
+
+/// A fresh instance of every lesson, in index order (grouped by chapter in the app).
+pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
+    vec![Box::<ManipulabilityPlanar>::default()]
+}
+
+/// A fresh instance of the lesson with this id, if there is one.
+pub fn lesson_by_id(id: &str) -> Option<Box<dyn Lesson>> {
+    all_lessons().into_iter().find(|l| l.id() == id)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ids_are_unique_url_safe_slugs() {
+        let lessons = all_lessons();
+        assert!(!lessons.is_empty(), "the registry lists lessons");
+        let mut ids: Vec<&str> = lessons.iter().map(|l| l.id()).collect();
+        for id in &ids {
+            assert!(
+                !id.is_empty()
+                    && id
+                        .bytes()
+                        .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_'),
+                "id {id:?} must be a lowercase slug"
+            );
+        }
+        ids.sort_unstable();
+        let before = ids.len();
+        ids.dedup();
+        assert_eq!(before, ids.len(), "lesson ids are unique");
+    }
+
+    #[test]
+    fn every_lesson_round_trips_its_default_state() {
+        for mut lesson in all_lessons() {
+            let query = crate::Query::from_pairs(lesson.to_query());
+            let issues = lesson.apply_query(&query);
+            assert!(issues.is_empty(), "{}: {issues:?}", lesson.id());
+            assert_eq!(lesson.to_query(), query.pairs(), "{}", lesson.id());
+            for (key, _) in query.pairs() {
+                assert!(
+                    lesson.query_keys().contains(&key.as_str()),
+                    "{}: {key} not declared",
+                    lesson.id()
+                );
+            }
+        }
+    }
+}

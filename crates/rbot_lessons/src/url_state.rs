@@ -1,0 +1,373 @@
+//! Lesson state in a URL query: `?lesson=manipulability_planar&robot=3r&q=0,90,0`.
+//!
+//! Parsing never fails as a whole and never panics: every parameter that cannot be used becomes a
+//! [`ParamIssue`] saying which one and why, and the lesson keeps its default for it. Sizes are bounded
+//! ([`MAX_QUERY_LEN`], [`MAX_VALUE_LEN`], [`MAX_PARAMS`], [`MAX_LIST_LEN`]) so that a pasted URL of
+//! any length costs nothing.
+//!
+//! Values are written with [`encode`]: keys and values are percent-encoded except for the characters
+//! that are safe and readable in a query (`A–Z a–z 0–9 - _ . , ~`).
+
+use std::fmt::Write as _;
+
+/// Longest query string read (characters after `?`); a longer one is ignored entirely.
+pub const MAX_QUERY_LEN: usize = 4096;
+/// Longest single value read; a longer one is ignored.
+pub const MAX_VALUE_LEN: usize = 512;
+/// Most parameters read from one query; the rest are ignored.
+pub const MAX_PARAMS: usize = 64;
+/// Most numbers accepted in one list value (`q=…`).
+pub const MAX_LIST_LEN: usize = 64;
+
+/// A URL parameter that was not used, and why.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParamIssue {
+    /// The parameter name (possibly shortened for display).
+    pub name: String,
+    /// The value given (shortened for display).
+    pub value: String,
+    /// Why it was ignored, as a sentence fragment: "is not a number".
+    pub reason: String,
+}
+
+impl ParamIssue {
+    /// An issue for `name=value`; both are shortened to 40 characters for display.
+    pub fn new(name: &str, value: &str, reason: impl Into<String>) -> Self {
+        Self {
+            name: shorten(name, 40),
+            value: shorten(value, 40),
+            reason: reason.into(),
+        }
+    }
+}
+
+impl std::fmt::Display for ParamIssue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.value.is_empty() {
+            write!(f, "`{}` was ignored: {}", self.name, self.reason)
+        } else {
+            write!(
+                f,
+                "`{}={}` was ignored: {}",
+                self.name, self.value, self.reason
+            )
+        }
+    }
+}
+
+fn shorten(s: &str, max_chars: usize) -> String {
+    if s.chars().count() <= max_chars {
+        s.to_owned()
+    } else {
+        let mut out: String = s.chars().take(max_chars).collect();
+        out.push('…');
+        out
+    }
+}
+
+/// A parsed query: `key=value` pairs in order, first occurrence of each key only.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Query {
+    pairs: Vec<(String, String)>,
+}
+
+impl Query {
+    /// Parses a query string (with or without the leading `?`), percent-decoding keys and values and
+    /// reading `+` as a space. Returns the usable pairs and the issues found.
+    ///
+    /// ```
+    /// use rbot_lessons::url_state::Query;
+    /// let (q, issues) = Query::parse("?lesson=manipulability_planar&q=0%2C90&q=1");
+    /// assert_eq!(q.get("q"), Some("0,90"));
+    /// assert_eq!(issues.len(), 1); // the repeated `q`
+    /// ```
+    pub fn parse(query: &str) -> (Self, Vec<ParamIssue>) {
+        let query = query.strip_prefix('?').unwrap_or(query);
+        let query = query.split('#').next().unwrap_or("");
+        let mut issues = Vec::new();
+        if query.len() > MAX_QUERY_LEN {
+            issues.push(ParamIssue::new(
+                "(query)",
+                "",
+                format!(
+                    "the query is {} characters long; at most {MAX_QUERY_LEN} are read, so all of it was ignored",
+                    query.len()
+                ),
+            ));
+            return (Self::default(), issues);
+        }
+        let mut pairs: Vec<(String, String)> = Vec::new();
+        for (count, part) in query.split('&').filter(|p| !p.is_empty()).enumerate() {
+            if count >= MAX_PARAMS {
+                issues.push(ParamIssue::new(
+                    "(query)",
+                    "",
+                    format!("only the first {MAX_PARAMS} parameters are read"),
+                ));
+                break;
+            }
+            let (raw_key, raw_value) = part.split_once('=').unwrap_or((part, ""));
+            let (Some(key), Some(value)) = (percent_decode(raw_key), percent_decode(raw_value))
+            else {
+                issues.push(ParamIssue::new(
+                    raw_key,
+                    raw_value,
+                    "it is not valid percent-encoded UTF-8",
+                ));
+                continue;
+            };
+            if value.len() > MAX_VALUE_LEN {
+                issues.push(ParamIssue::new(
+                    &key,
+                    &value,
+                    format!("the value is longer than {MAX_VALUE_LEN} characters"),
+                ));
+                continue;
+            }
+            if pairs.iter().any(|(k, _)| *k == key) {
+                issues.push(ParamIssue::new(
+                    &key,
+                    &value,
+                    "the parameter appears more than once; the first one is used",
+                ));
+                continue;
+            }
+            pairs.push((key, value));
+        }
+        (Self { pairs }, issues)
+    }
+
+    /// A query from pairs (no decoding).
+    pub fn from_pairs(pairs: Vec<(String, String)>) -> Self {
+        Self { pairs }
+    }
+
+    /// The value of `key`, if present.
+    pub fn get(&self, key: &str) -> Option<&str> {
+        self.pairs
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
+    }
+
+    /// All pairs in order.
+    pub fn pairs(&self) -> &[(String, String)] {
+        &self.pairs
+    }
+
+    /// `true` if there are no parameters.
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+}
+
+/// Encodes pairs as a query string without the leading `?`: `a=1&b=x%20y`.
+///
+/// ```
+/// use rbot_lessons::url_state::encode;
+/// let pairs = vec![("q".to_owned(), "0,90".to_owned()), ("t".to_owned(), "a b".to_owned())];
+/// assert_eq!(encode(&pairs), "q=0,90&t=a%20b");
+/// ```
+pub fn encode(pairs: &[(String, String)]) -> String {
+    let mut out = String::new();
+    for (i, (k, v)) in pairs.iter().enumerate() {
+        if i > 0 {
+            out.push('&');
+        }
+        percent_encode_into(&mut out, k);
+        out.push('=');
+        percent_encode_into(&mut out, v);
+    }
+    out
+}
+
+fn percent_encode_into(out: &mut String, s: &str) {
+    for b in s.bytes() {
+        if b.is_ascii_alphanumeric() || matches!(b, b'-' | b'_' | b'.' | b',' | b'~') {
+            out.push(char::from(b));
+        } else {
+            // Writing to a String cannot fail.
+            write!(out, "%{b:02X}").ok();
+        }
+    }
+}
+
+/// Decodes `%XX` escapes and `+` (space); `None` for a malformed escape or invalid UTF-8.
+fn percent_decode(s: &str) -> Option<String> {
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'%' => {
+                let hex = bytes.get(i + 1..i + 3)?;
+                let hex = std::str::from_utf8(hex).ok()?;
+                out.push(u8::from_str_radix(hex, 16).ok()?);
+                i += 3;
+            }
+            b'+' => {
+                out.push(b' ');
+                i += 1;
+            }
+            b => {
+                out.push(b);
+                i += 1;
+            }
+        }
+    }
+    String::from_utf8(out).ok()
+}
+
+/// Formats a number for a URL: at most `decimals` decimals, trailing zeros and a trailing `.` removed,
+/// `-0` written as `0`.
+///
+/// ```
+/// use rbot_lessons::url_state::format_number;
+/// assert_eq!(format_number(90.0, 6), "90");
+/// assert_eq!(format_number(-12.5, 6), "-12.5");
+/// assert_eq!(format_number(1.0 / 3.0, 4), "0.3333");
+/// assert_eq!(format_number(-0.00001, 3), "0");
+/// ```
+pub fn format_number(x: f64, decimals: usize) -> String {
+    let mut s = format!("{x:.decimals$}");
+    if s.contains('.') {
+        while s.ends_with('0') {
+            s.pop();
+        }
+        if s.ends_with('.') {
+            s.pop();
+        }
+    }
+    if s == "-0" {
+        s = "0".to_owned();
+    }
+    s
+}
+
+/// Formats a list of numbers, comma separated, with [`format_number`].
+pub fn format_list(values: impl IntoIterator<Item = f64>, decimals: usize) -> String {
+    values
+        .into_iter()
+        .map(|v| format_number(v, decimals))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// Parses one finite number within `range` (inclusive). The error is a reason for a [`ParamIssue`].
+pub fn parse_number(value: &str, range: std::ops::RangeInclusive<f64>) -> Result<f64, String> {
+    let v: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("“{}” is not a number", shorten(value, 20)))?;
+    if !v.is_finite() {
+        return Err("the value is not a finite number".to_owned());
+    }
+    if !range.contains(&v) {
+        return Err(format!(
+            "{} is outside the allowed range {} to {}",
+            format_number(v, 6),
+            format_number(*range.start(), 6),
+            format_number(*range.end(), 6)
+        ));
+    }
+    Ok(v)
+}
+
+/// Parses a comma-separated list of exactly `expected_len` finite numbers, each within `range`.
+pub fn parse_list(
+    value: &str,
+    expected_len: usize,
+    range: std::ops::RangeInclusive<f64>,
+) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = value.split(',').collect();
+    if parts.len() > MAX_LIST_LEN {
+        return Err(format!("the list has more than {MAX_LIST_LEN} entries"));
+    }
+    if parts.len() != expected_len {
+        return Err(format!(
+            "expected {expected_len} comma-separated numbers, got {}",
+            parts.len()
+        ));
+    }
+    parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| parse_number(p, range.clone()).map_err(|e| format!("entry {}: {e}", i + 1)))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trips_through_encode_and_parse() {
+        let pairs = vec![
+            ("lesson".to_owned(), "manipulability_planar".to_owned()),
+            ("q".to_owned(), "0,-90.5,1e-3".to_owned()),
+            ("note".to_owned(), "θ & ω = 1/2 +x".to_owned()),
+        ];
+        let (q, issues) = Query::parse(&encode(&pairs));
+        assert!(issues.is_empty(), "{issues:?}");
+        assert_eq!(q.pairs(), pairs.as_slice());
+    }
+
+    #[test]
+    fn bad_input_becomes_issues_not_panics() {
+        let (q, issues) = Query::parse("a=%ZZ&b=%E2%82&c=1&c=2&=x&&d");
+        assert_eq!(q.get("c"), Some("1"));
+        assert_eq!(q.get("d"), Some(""));
+        assert_eq!(issues.len(), 3, "{issues:?}");
+        let long = format!("q={}", "9".repeat(MAX_VALUE_LEN + 1));
+        let (q, issues) = Query::parse(&long);
+        assert!(q.is_empty() && issues.len() == 1);
+        let huge = "a=1&".repeat(MAX_QUERY_LEN);
+        let (q, issues) = Query::parse(&huge);
+        assert!(q.is_empty());
+        assert!(issues[0].reason.contains("characters long"), "{issues:?}");
+        let many = (0..MAX_PARAMS + 10)
+            .map(|i| format!("k{i}=1"))
+            .collect::<Vec<_>>()
+            .join("&");
+        let (q, issues) = Query::parse(&many);
+        assert_eq!(q.pairs().len(), MAX_PARAMS);
+        assert_eq!(issues.len(), 1);
+    }
+
+    #[test]
+    fn numbers_and_lists() {
+        assert_eq!(parse_number("1.5", 0.0..=2.0), Ok(1.5));
+        assert!(parse_number("NaN", 0.0..=2.0).is_err());
+        assert!(parse_number("inf", f64::NEG_INFINITY..=f64::INFINITY).is_err());
+        assert!(
+            parse_number("3", 0.0..=2.0)
+                .unwrap_err()
+                .contains("outside")
+        );
+        assert!(
+            parse_number("abc", 0.0..=2.0)
+                .unwrap_err()
+                .contains("not a number")
+        );
+        assert_eq!(parse_list("1, 2,3", 3, 0.0..=5.0), Ok(vec![1.0, 2.0, 3.0]));
+        assert!(
+            parse_list("1,2", 3, 0.0..=5.0)
+                .unwrap_err()
+                .contains("expected 3")
+        );
+        assert!(
+            parse_list("1,x,3", 3, 0.0..=5.0)
+                .unwrap_err()
+                .contains("entry 2")
+        );
+        assert!(parse_list(&"1,".repeat(100), 3, 0.0..=5.0).is_err());
+    }
+
+    #[test]
+    fn issue_text_names_parameter_and_reason() {
+        let i = ParamIssue::new("q", "abc", "it is not a number");
+        assert_eq!(i.to_string(), "`q=abc` was ignored: it is not a number");
+        let long = ParamIssue::new("q", &"x".repeat(100), "too long");
+        assert!(long.value.chars().count() <= 41);
+    }
+}

@@ -1,0 +1,26 @@
+//! Every registered lesson, rendered by wgpu on lavapipe, compared with its committed snapshot:
+//! `tests/snapshots/lessons/<id>.png` (wide layout) and `<id>_narrow.png` (the embedded-widget layout).
+//! A lesson added to the registry is covered here the moment it is registered (and fails until its
+//! snapshot is reviewed and committed).
+
+use egui_kittest::SnapshotResults;
+use rbot_test_support::{NARROW, WIDE, harness_builder};
+
+#[test]
+fn every_lesson_matches_its_snapshots() {
+    let mut results = SnapshotResults::new();
+    let mut count = 0;
+    for (size, suffix) in [(WIDE, ""), (NARROW, "_narrow")] {
+        for mut lesson in rbot_lessons::all_lessons() {
+            let id = lesson.id();
+            let mut harness = harness_builder(size).build_ui(|ui| {
+                egui::CentralPanel::default().show(ui, |ui| lesson.ui(ui));
+            });
+            harness.run();
+            results.add(harness.try_snapshot(format!("lessons/{id}{suffix}")));
+            count += 1;
+        }
+    }
+    assert!(count >= 2, "the registry is not empty");
+    results.unwrap();
+}

@@ -1,0 +1,60 @@
+//! Shared set-up of rbot's `egui_kittest` tests.
+//!
+//! Snapshots are rendered by wgpu on Mesa's **lavapipe** (the Vulkan software rasterizer, package
+//! `mesa-vulkan-drivers`), never on a hardware GPU and never on OSMesa, so that the PNGs are the same
+//! on every machine. [`lavapipe_setup`] refuses any other adapter with a message saying what to install.
+//! Sizes, pixels-per-point and theme are fixed here so that every snapshot is taken the same way.
+
+use std::sync::Arc;
+
+use egui_kittest::{Harness, HarnessBuilder};
+use egui_wgpu::wgpu;
+
+/// The window size of full-app and wide-lesson snapshots, in points.
+pub const WIDE: egui::Vec2 = egui::vec2(1100.0, 760.0);
+/// The size of narrow (embedded-widget) snapshots, in points.
+pub const NARROW: egui::Vec2 = egui::vec2(520.0, 1000.0);
+
+/// `true` if an adapter is lavapipe: Vulkan, a CPU device, Mesa's `llvmpipe` rasterizer.
+pub fn is_lavapipe(info: &wgpu::AdapterInfo) -> bool {
+    info.backend == wgpu::Backend::Vulkan
+        && info.device_type == wgpu::DeviceType::Cpu
+        && info.name.to_ascii_lowercase().contains("llvmpipe")
+}
+
+/// A wgpu set-up that only accepts lavapipe.
+pub fn lavapipe_setup() -> egui_wgpu::WgpuSetup {
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.instance_descriptor.backends = wgpu::Backends::VULKAN;
+    setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
+        adapters
+            .iter()
+            .find(|a| is_lavapipe(&a.get_info()))
+            .cloned()
+            .ok_or_else(|| {
+                let seen: Vec<String> = adapters
+                    .iter()
+                    .map(|a| {
+                        let i = a.get_info();
+                        format!("{} ({:?}, {:?})", i.name, i.backend, i.device_type)
+                    })
+                    .collect();
+                format!(
+                    "no lavapipe adapter (Vulkan on llvmpipe) found; install the Debian package \
+                     mesa-vulkan-drivers. Adapters seen: {seen:?}"
+                )
+            })
+    }));
+    egui_wgpu::WgpuSetup::CreateNew(setup)
+}
+
+/// A harness builder with rbot's fixed snapshot settings: `size` points, 1 pixel per point, dark
+/// theme, rbot's fonts, rendered by lavapipe.
+pub fn harness_builder<State>(size: egui::Vec2) -> HarnessBuilder<State> {
+    Harness::<State>::builder()
+        .with_size(size)
+        .with_pixels_per_point(1.0)
+        .with_theme(egui::Theme::Dark)
+        .with_context_setup(rbot_scene::fonts::install)
+        .wgpu_setup(lavapipe_setup())
+}
