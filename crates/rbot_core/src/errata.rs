@@ -3,7 +3,8 @@
 //!
 //! The notes' formulas are reproduced here *as printed* (functions named `notes_*`) only so that a
 //! lesson can show, live, how far they are from the truth. Nothing else in the crate uses them.
-//! Equation numbers are the notes' own.
+//! Equation numbers are the notes' own. The texts are shown in the UI, so they avoid combining
+//! accents (egui does not place them): `dθ/dt` rather than θ with a dot.
 
 use nalgebra::{DMatrix, DVector, Matrix2, Matrix3, Vector2};
 
@@ -53,15 +54,15 @@ pub const FK_2R: Erratum = Erratum {
 /// (4.5.2a), (4.5.3): the planar 2R Jacobian.
 pub const JACOBIAN_2R: Erratum = Erratum {
     location: "(4.5.2a), (4.5.3)",
-    notes_say: "J = [[−l₁s₁, 0], [l₁c₁ + l₂c₁₂, l₂θ̇₂c₁₂]]",
+    notes_say: "J = [[−l₁s₁, 0], [l₁c₁ + l₂c₁₂, l₂ (dθ₂/dt) c₁₂]]",
     correct: "J = [[−l₁s₁ − l₂s₁₂, −l₂s₁₂], [l₁c₁ + l₂c₁₂, l₂c₁₂]] (no joint velocity inside J)",
 };
 
 /// (4.5.5), (4.5.6): the manipulability measure and ellipsoid.
 pub const ELLIPSOID: Erratum = Erratum {
     location: "(4.5.5), (4.5.6)",
-    notes_say: "(4.5.5) ‖θ̇‖ ≤ 1 is called the measure; the ellipsoid uses J⁻ᵀJ⁻¹",
-    correct: "‖θ̇‖ ≤ 1 is the joint-speed bound; the measure is w = √det(J Jᵀ); the ellipsoid is \
+    notes_say: "(4.5.5) ‖dθ/dt‖ ≤ 1 is called the measure; the ellipsoid uses J⁻ᵀJ⁻¹",
+    correct: "‖dθ/dt‖ ≤ 1 is the joint-speed bound; the measure is w = √det(J Jᵀ); the ellipsoid is \
               vᵀ(J Jᵀ)⁻¹v ≤ 1, which also holds for non-square J",
 };
 
@@ -201,7 +202,7 @@ pub fn check_ellipsoid(lengths: &[f64], q: &[f64], samples: usize) -> Option<Err
     }
     Some(ErratumCheck {
         erratum: ELLIPSOID,
-        what: "boundary of the image of ‖θ̇‖ = 1 against the ellipsoid's quadratic form",
+        what: "boundary of the image of ‖dθ/dt‖ = 1 against the ellipsoid's quadratic form",
         notes_deviation: notes,
         corrected_deviation: corrected,
     })

@@ -246,7 +246,7 @@ impl ManipulabilityPlanar {
     fn intro_ui(ui: &mut Ui) {
         ui.label(
             "Each joint adds one column to the Jacobian J: the velocity the tip gets when that joint \
-             alone turns at 1 rad/s. Limit the joint speeds to ‖θ̇‖ ≤ 1 and the tip velocities you can \
+             alone turns at 1 rad/s. Limit the joint speeds to ‖dθ/dt‖ ≤ 1 and the tip velocities you can \
              reach fill an ellipse whose half-axes are the singular values σ of J. A large, round \
              ellipse means the tip moves easily in every direction; a thin one means one direction is \
              hard; a collapsed one is a singularity.",
@@ -600,7 +600,7 @@ impl ManipulabilityPlanar {
 
             let mut legend = String::new();
             if ellipse_mode.velocity() {
-                legend.push_str("blue: velocity ellipse, ‖θ̇‖ ≤ 1 rad/s, to scale (m/s)\n");
+                legend.push_str("blue: velocity ellipse, ‖dθ/dt‖ ≤ 1 rad/s, to scale (m/s)\n");
             }
             if ellipse_mode.force() {
                 legend.push_str(&format!(
@@ -875,7 +875,7 @@ impl Lesson for ManipulabilityPlanar {
     }
 
     fn ui(&mut self, ui: &mut Ui) {
-        let wide = ui.available_width() >= 860.0;
+        let wide = ui.available_width() >= 780.0;
         if wide {
             let report = egui::Panel::left("mp_side")
                 .resizable(true)

@@ -1,0 +1,236 @@
+//! The web entry point: a `#[wasm_bindgen]` handle that starts the app on a canvas.
+//!
+//! JavaScript (`web/rbot.js`) creates one [`WebHandle`] per canvas and calls
+//! [`WebHandle::start`] with the URL query. A panic anywhere shows an overlay with the message (the
+//! hook is installed before anything else runs), instead of leaving a frozen canvas.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::sync::Arc;
+
+use egui::mutex::Mutex;
+use wasm_bindgen::prelude::*;
+
+use crate::inspect::Inspector;
+use crate::{AppOptions, HostFlags, RbotApp};
+
+/// Id of the overlay element the panic hook creates.
+const PANIC_OVERLAY_ID: &str = "rbot-panic-overlay";
+
+/// Shows `message` in a fixed overlay at the top of the page (creating it once).
+fn show_panic_overlay(message: &str) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let Some(body) = document.body() else { return };
+    let overlay = match document.get_element_by_id(PANIC_OVERLAY_ID) {
+        Some(existing) => existing,
+        None => {
+            let Ok(el) = document.create_element("div") else {
+                return;
+            };
+            el.set_id(PANIC_OVERLAY_ID);
+            el.set_class_name("rbot-error-overlay");
+            el.set_attribute("role", "alert").ok();
+            // Inline style as a fallback when the page does not load rbot.css.
+            el.set_attribute(
+                "style",
+                "position:fixed;left:0;right:0;top:0;z-index:2147483647;padding:12px 16px;\
+                 background:#5c1a1a;color:#fff;font:14px/1.4 system-ui,sans-serif;white-space:pre-wrap",
+            )
+            .ok();
+            body.append_child(&el).ok();
+            el
+        }
+    };
+    overlay.set_text_content(Some(&format!(
+        "rbot stopped because of an internal error (a bug — please report it):\n{message}\n\
+         Reload the page to start again; a link with your view is in the address bar."
+    )));
+}
+
+fn install_panic_overlay_hook() {
+    static INSTALLED: std::sync::Once = std::sync::Once::new();
+    INSTALLED.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            show_panic_overlay(&info.to_string());
+            previous(info);
+        }));
+    });
+}
+
+/// A running rbot app on one canvas.
+#[wasm_bindgen]
+pub struct WebHandle {
+    runner: eframe::WebRunner,
+    query: Rc<RefCell<String>>,
+    flags: Rc<RefCell<Option<Rc<RefCell<HostFlags>>>>>,
+    ctx: Rc<RefCell<Option<egui::Context>>>,
+    widgets: Arc<Mutex<String>>,
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// Installs the panic overlay hook (first), the console logger and eframe's panic handler.
+    #[wasm_bindgen(constructor)]
+    #[expect(
+        clippy::new_without_default,
+        reason = "wasm-bindgen constructors take no Default"
+    )]
+    pub fn new() -> Self {
+        install_panic_overlay_hook();
+        eframe::WebLogger::init(log::LevelFilter::Warn).ok();
+        Self {
+            runner: eframe::WebRunner::new(),
+            query: Rc::default(),
+            flags: Rc::default(),
+            ctx: Rc::default(),
+            widgets: Arc::default(),
+        }
+    }
+
+    /// Starts the app on `canvas` with a URL `query` (e.g. `location.search`). `embed` shows a single
+    /// widget; `update_url` keeps the page's address bar in sync with the view (for the full app).
+    ///
+    /// The renderer is WebGL2 unless the query has `backend=webgpu`.
+    ///
+    /// # Errors
+    /// If the graphics context cannot be created.
+    pub async fn start(
+        &self,
+        canvas: web_sys::HtmlCanvasElement,
+        query: String,
+        embed: bool,
+        update_url: bool,
+    ) -> Result<(), JsValue> {
+        let mut web_options = eframe::WebOptions::default();
+        let webgpu = rbot_lessons::Query::parse(&query).0.get("backend") == Some("webgpu");
+        let mut setup = eframe::egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+        setup.instance_descriptor.backends = if webgpu {
+            eframe::wgpu::Backends::BROWSER_WEBGPU
+        } else {
+            eframe::wgpu::Backends::GL
+        };
+        web_options.wgpu_options.wgpu_setup = eframe::egui_wgpu::WgpuSetup::CreateNew(setup);
+
+        let base_url = web_sys::window()
+            .and_then(|w| {
+                let l = w.location();
+                Some(format!("{}{}", l.origin().ok()?, l.pathname().ok()?))
+            })
+            .unwrap_or_else(|| "index.html".to_owned());
+        let query_cell = Rc::clone(&self.query);
+        let flags_cell = Rc::clone(&self.flags);
+        let ctx_cell = Rc::clone(&self.ctx);
+        let widgets = Arc::clone(&self.widgets);
+        self.runner
+            .start(
+                canvas,
+                web_options,
+                Box::new(move |cc| {
+                    cc.egui_ctx.add_plugin(Inspector { json: widgets });
+                    ctx_cell.replace(Some(cc.egui_ctx.clone()));
+                    let on_change_cell = Rc::clone(&query_cell);
+                    let app = RbotApp::new(
+                        &cc.egui_ctx,
+                        AppOptions {
+                            query,
+                            embed,
+                            base_url,
+                            on_query_change: Some(Box::new(move |q| {
+                                on_change_cell.replace(q.to_owned());
+                                if update_url {
+                                    replace_url_query(q);
+                                }
+                            })),
+                        },
+                    );
+                    query_cell.replace(app.query());
+                    if update_url {
+                        replace_url_query(&app.query());
+                    }
+                    flags_cell.replace(Some(app.host_flags()));
+                    Ok(Box::new(app))
+                }),
+            )
+            .await
+    }
+
+    /// Stops the app and releases the canvas.
+    pub fn destroy(&self) {
+        self.runner.destroy();
+    }
+
+    /// `true` once the app has panicked.
+    pub fn has_panicked(&self) -> bool {
+        self.runner.has_panicked()
+    }
+
+    /// The panic message, if the app has panicked.
+    pub fn panic_message(&self) -> Option<String> {
+        self.runner.panic_summary().map(|s| s.message())
+    }
+
+    /// The query (without `?`) that reproduces the current view.
+    pub fn current_query(&self) -> String {
+        self.query.borrow().clone()
+    }
+
+    /// Turns on widget inspection (egui's AccessKit output) for tests; see [`Self::widgets`].
+    pub fn enable_inspection(&self) {
+        if let Some(ctx) = self.ctx.borrow().as_ref() {
+            ctx.enable_accesskit();
+            ctx.request_repaint();
+        }
+    }
+
+    /// The widgets of the last frame as JSON (`[]` until [`Self::enable_inspection`]): role, label,
+    /// value, numeric value, and bounds `x, y, w, h` in CSS pixels relative to the canvas.
+    pub fn widgets(&self) -> String {
+        let json = self.widgets.lock().clone();
+        if json.is_empty() {
+            "[]".to_owned()
+        } else {
+            json
+        }
+    }
+
+    /// Frames drawn so far (0 until the first frame).
+    pub fn frame_count(&self) -> u32 {
+        self.flags
+            .borrow()
+            .as_ref()
+            .map_or(0, |f| u32::try_from(f.borrow().frames).unwrap_or(u32::MAX))
+    }
+
+    /// Test hook: makes the app panic on its next frame, to check the error overlay end to end.
+    pub fn panic_on_next_frame(&self) {
+        if let Some(flags) = self.flags.borrow().as_ref() {
+            flags.borrow_mut().panic_next_frame = true;
+        }
+        if let Some(ctx) = self.ctx.borrow().as_ref() {
+            ctx.request_repaint();
+        }
+    }
+}
+
+/// Replaces the page's query string without reloading or adding a history entry.
+fn replace_url_query(query: &str) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let Ok(history) = window.history() else {
+        return;
+    };
+    let location = window.location();
+    let path = location.pathname().unwrap_or_default();
+    let url = if query.is_empty() {
+        path
+    } else {
+        format!("{path}?{query}")
+    };
+    history
+        .replace_state_with_url(&JsValue::NULL, "", Some(&url))
+        .ok();
+}

@@ -1,0 +1,155 @@
+// End-to-end tests of the built web app (target/site) in Debian's Chromium on WebGL2 (SwiftShader):
+// the full app draws without console errors, a lesson opens from its URL, dragging a joint slider
+// with the mouse changes the picture, the shown value and the address bar, widgets mount in a course
+// page and in an iframe, bad URLs are reported in the UI, and a panic shows the error overlay.
+import { after, before, test } from "node:test";
+import assert from "node:assert/strict";
+import { startServer } from "./server.mjs";
+import { SITE_DIR, findWidget, inspect, launch, open, pixelDiff, saveArtifact, waitForApp, waitForDrawn } from "./browser.mjs";
+
+let server;
+let browser;
+let base;
+
+before(async () => {
+  server = await startServer(SITE_DIR);
+  base = `http://127.0.0.1:${server.port}`;
+  browser = await launch();
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+test("index.html draws the app with no console errors", async () => {
+  const { page, context, problems } = await open(browser, `${base}/index.html`);
+  await waitForApp(page);
+  const png = await waitForDrawn(page.locator("#rbot-canvas"));
+  await saveArtifact("index.png", png);
+  const backend = await page.evaluate(() => window.rbotHandle.current_query());
+  assert.equal(backend, "", "the index page has no lesson query");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("a lesson opens by URL and dragging a joint slider changes the picture and the values", async () => {
+  const { page, context, problems } = await open(browser, `${base}/index.html?lesson=manipulability_planar&robot=3r&q=0,90,0`);
+  await waitForApp(page);
+  const canvas = page.locator("#rbot-canvas");
+  const before = await waitForDrawn(canvas);
+  await saveArtifact("lesson-before.png", before);
+
+  const widgets = await inspect(page);
+  const all = await widgets();
+  const slider = findWidget(all, "Slider", "θ2");
+  assert.equal(slider.numeric, 90, "the slider shows the URL's angle");
+  const wBefore = findWidget(all, "Label", "w = √det(J Jᵀ)").value;
+  assert.equal(wBefore, "2.236", "w = √5 for unit links at θ2 = 90°");
+
+  const box = await canvas.boundingBox();
+  const y = box.y + slider.y + slider.h / 2;
+  await page.mouse.move(box.x + slider.x + slider.w * 0.5, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + slider.x + slider.w * 0.15, y, { steps: 12 });
+  await page.mouse.up();
+
+  let after;
+  let changed;
+  for (let i = 0; i < 40; i++) {
+    changed = await widgets();
+    const s = findWidget(changed, "Slider", "θ2");
+    if (s.numeric !== 90) break;
+    await new Promise((ok) => setTimeout(ok, 100));
+  }
+  const moved = findWidget(changed, "Slider", "θ2").numeric;
+  assert.ok(moved < 0, `dragging left lowered θ2 (now ${moved}°)`);
+  const wAfter = findWidget(changed, "Label", "w = √det(J Jᵀ)").value;
+  assert.notEqual(wAfter, wBefore, "the shown manipulability changed");
+  after = await canvas.screenshot();
+  await saveArtifact("lesson-after.png", after);
+  const diff = pixelDiff(before, after);
+  assert.ok(diff > 2000, `the picture changed (${diff} pixels differ)`);
+
+  const url = new URL(page.url());
+  assert.equal(url.searchParams.get("lesson"), "manipulability_planar");
+  const q = url.searchParams.get("q").split(",").map(Number);
+  assert.ok(Math.abs(q[1] - moved) < 1e-3, `the address bar follows the slider: ${url.search}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("the address bar reproduces the view", async () => {
+  const link = `${base}/index.html?lesson=manipulability_planar&robot=2r&l=1.5,0.5&q=-30,120&ellipse=both`;
+  const { page, context, problems } = await open(browser, link);
+  await waitForApp(page);
+  await waitForDrawn(page.locator("#rbot-canvas"));
+  const query = await page.evaluate(() => window.rbotHandle.current_query());
+  assert.equal(query, "lesson=manipulability_planar&robot=2r&l=1.5,0.5&q=-30,120&ellipse=both");
+  assert.equal(new URL(page.url()).search, `?${query}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("bad URL parameters are reported in the app, not fatal", async () => {
+  const { page, context, problems } = await open(browser, `${base}/index.html?lesson=manipulability_planar&q=0,NaN,0&zoom=9`);
+  await waitForApp(page);
+  await waitForDrawn(page.locator("#rbot-canvas"));
+  const widgets = await inspect(page);
+  const labels = (await widgets()).filter((w) => w.role === "Label").map((w) => w.value ?? "");
+  const notice = labels.find((l) => l.startsWith("Some URL parameters could not be used"));
+  assert.ok(notice, `the notice is shown: ${JSON.stringify(labels.slice(0, 12))}`);
+  assert.match(notice, /`q=0,NaN,0` was ignored/);
+  assert.match(notice, /`zoom=9` was ignored: this lesson has no such parameter/);
+  assert.equal(findWidget(await widgets(), "Slider", "θ2").numeric, 50, "defaults are kept");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("widgets mount in a course page from data attributes", async () => {
+  const { page, context, problems } = await open(browser, `${base}/web/embed-demo.html`, { viewport: { width: 900, height: 1400 } });
+  await page.waitForFunction(() => document.querySelectorAll("canvas[data-rbot-started]").length === 2, null, { timeout: 90_000 });
+  for (const id of ["stretched", "right-angle"]) {
+    const png = await waitForDrawn(page.locator(`#${id}`));
+    await saveArtifact(`embed-${id}.png`, png);
+    const query = await page.evaluate((id) => document.getElementById(id).rbotHandle.current_query(), id);
+    assert.match(query, /^lesson=manipulability_planar&embed=1&/, query);
+  }
+  const first = await page.evaluate(() => document.getElementById("stretched").rbotHandle.current_query());
+  assert.match(first, /q=90,0,0/);
+  assert.match(first, /ellipse=both/);
+  assert.equal(new URL(page.url()).search, "", "widgets leave the host page's address alone");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("a widget runs alone in an iframe page", async () => {
+  const { page, context, problems } = await open(browser, `${base}/web/embed.html?lesson=manipulability_planar&robot=2r&q=0,90`, {
+    viewport: { width: 520, height: 700 },
+  });
+  await waitForApp(page);
+  const png = await waitForDrawn(page.locator("#rbot-canvas"));
+  await saveArtifact("iframe.png", png);
+  const widgets = await inspect(page);
+  const all = await widgets();
+  assert.equal(findWidget(all, "Slider", "θ2").numeric, 90);
+  assert.equal(all.filter((w) => w.label === "Chapter 4 · Manipulator kinematics").length, 0, "no index in embed mode");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("a panic shows the error overlay instead of a frozen canvas", async () => {
+  const { page, context, problems } = await open(browser, `${base}/index.html?lesson=manipulability_planar`);
+  await waitForApp(page);
+  await waitForDrawn(page.locator("#rbot-canvas"));
+  await page.evaluate(() => window.rbotHandle.panic_on_next_frame());
+  await page.mouse.move(300, 300);
+  const overlay = page.locator("#rbot-panic-overlay");
+  await overlay.waitFor({ state: "visible", timeout: 20_000 });
+  const text = await overlay.textContent();
+  assert.match(text, /rbot test panic/);
+  assert.match(text, /Reload the page/);
+  await saveArtifact("panic.png", await page.screenshot());
+  assert.ok(problems.some((p) => p.includes("rbot test panic")), "the panic is also logged");
+  await context.close();
+});

@@ -1,0 +1,268 @@
+//! `cargo xtask test`: every check and test, then a summary. The README's test command.
+//!
+//! Steps (a failed step does not stop the others unless they depend on it):
+//! 1. set-up (tools, Debian packages, npm packages),
+//! 2. `cargo fmt --check`, the layering check, clippy with `-D warnings` (native and wasm), rustdoc
+//!    with `-D warnings`,
+//! 3. native tests: unit, property, doc and `egui_kittest` snapshot tests (wgpu on lavapipe),
+//! 4. `wasm-pack test --headless --chrome` of rbot_core in Debian's Chromium (fails if no test ran),
+//! 5. the release web build, then the browser end-to-end tests (playwright-core + Chromium).
+
+use std::os::unix::fs::PermissionsExt as _;
+use std::process::Command;
+
+use crate::tools::{self, CHROMEDRIVER, CHROMIUM};
+use crate::util::{self, cargo, check_args, cmd, exec, run_captured, timed};
+use crate::{deps, web};
+
+struct Step {
+    name: &'static str,
+    result: Result<String, String>,
+    secs: f64,
+}
+
+/// `cargo xtask test`.
+pub fn run(args: &[String]) -> Result<(), String> {
+    check_args(args, &[], &[])?;
+    let mut steps: Vec<Step> = Vec::new();
+    let mut step = |name: &'static str, f: &mut dyn FnMut() -> Result<String, String>| -> bool {
+        println!("\n==== {name} ====");
+        let (result, secs) = timed(f);
+        if let Err(e) = &result {
+            eprintln!("---- {name} FAILED: {e}");
+        }
+        let ok = result.is_ok();
+        steps.push(Step { name, result, secs });
+        ok
+    };
+
+    let setup_ok = step("set-up (tools, Debian and npm packages)", &mut || {
+        tools::run(&[]).map(|()| "installed".to_owned())
+    });
+    if setup_ok {
+        step("rustfmt", &mut || {
+            let mut c = cargo();
+            c.args(["fmt", "--all", "--", "--check"]);
+            exec(c).map(|()| "formatted".to_owned())
+        });
+        step("layering (cargo tree)", &mut || {
+            deps::run().map(|()| "holds".to_owned())
+        });
+        step("clippy -D warnings (native, all targets)", &mut || {
+            let mut c = cargo();
+            c.args([
+                "clippy",
+                "--workspace",
+                "--all-targets",
+                "--",
+                "-D",
+                "warnings",
+            ]);
+            exec(c).map(|()| "clean".to_owned())
+        });
+        step(
+            "clippy -D warnings (wasm32, browser-safe APIs)",
+            &mut || {
+                let mut c = cargo();
+                c.args([
+                    "clippy",
+                    "-p",
+                    "rbot_app",
+                    "-p",
+                    "rbot_lessons",
+                    "-p",
+                    "rbot_scene",
+                    "-p",
+                    "rbot_core",
+                    "--lib",
+                    "--target",
+                    "wasm32-unknown-unknown",
+                    "--",
+                    "-D",
+                    "warnings",
+                ])
+                .env("CLIPPY_CONF_DIR", util::root().join("xtask/clippy_wasm"));
+                exec(c).map(|()| "clean".to_owned())
+            },
+        );
+        step(
+            "native tests (unit, property, doc, kittest snapshots)",
+            &mut native_tests,
+        );
+        step("rustdoc -D warnings", &mut || {
+            let mut c = cargo();
+            c.args(["doc", "--workspace", "--no-deps", "--exclude", "xtask"])
+                .env("RUSTDOCFLAGS", "-D warnings");
+            exec(c).map(|()| "clean".to_owned())
+        });
+        step(
+            "rbot_core in Chromium (wasm-pack test --headless --chrome)",
+            &mut browser_unit_tests,
+        );
+        let site = web::default_site_dir();
+        let built = step("web build (release)", &mut || {
+            web::build(web::Profile::Release, &site).map(|()| {
+                let bytes = std::fs::metadata(web::wasm_path(&site))
+                    .map(|m| m.len())
+                    .unwrap_or(0);
+                format!("{:.2} MB wasm", bytes as f64 / 1e6)
+            })
+        });
+        if built {
+            step(
+                "browser end-to-end (playwright-core + Chromium)",
+                &mut || end_to_end(&site),
+            );
+        } else {
+            steps_skipped("browser end-to-end: skipped because the web build failed");
+        }
+    }
+
+    println!("\n==== summary ====");
+    let mut failed = 0;
+    let mut total = 0.0;
+    for s in &steps {
+        total += s.secs;
+        let (mark, detail) = match &s.result {
+            Ok(d) => ("ok  ", d.clone()),
+            Err(e) => {
+                failed += 1;
+                ("FAIL", e.lines().next().unwrap_or("").to_owned())
+            }
+        };
+        println!("{mark}  {:>6.1} s  {:<58} {detail}", s.secs, s.name);
+    }
+    println!(
+        "total {:.1} min; browser screenshots in {}",
+        total / 60.0,
+        artefacts_dir().display()
+    );
+    if failed == 0 {
+        println!("all {} steps passed", steps.len());
+        Ok(())
+    } else {
+        Err(format!("{failed} of {} steps failed", steps.len()))
+    }
+}
+
+fn steps_skipped(message: &str) {
+    eprintln!("---- {message}");
+}
+
+/// Where the browser tests save screenshots.
+pub fn artefacts_dir() -> std::path::PathBuf {
+    util::target_dir().join("e2e-artifacts")
+}
+
+/// A private runtime dir for Mesa (otherwise it prints "XDG_RUNTIME_DIR is invalid").
+fn xdg_runtime_dir() -> std::path::PathBuf {
+    let dir = util::target_dir().join("xdg-runtime");
+    std::fs::create_dir_all(&dir).ok();
+    std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700)).ok();
+    dir
+}
+
+fn native_tests() -> Result<String, String> {
+    let mut c = cargo();
+    c.args(["test", "--workspace"])
+        .env("XDG_RUNTIME_DIR", xdg_runtime_dir())
+        .env_remove("UPDATE_SNAPSHOTS");
+    let (ok, out) = run_captured(c)?;
+    let passed = count_passed(&out);
+    if ok && passed > 0 {
+        Ok(format!("{passed} tests passed"))
+    } else if ok {
+        Err("no native test ran".to_owned())
+    } else {
+        Err(format!(
+            "native tests failed ({passed} passed before the failure)"
+        ))
+    }
+}
+
+/// Sums `N passed` over every `test result:` line.
+fn count_passed(output: &str) -> usize {
+    output
+        .lines()
+        .filter(|l| l.contains("test result:"))
+        .filter_map(|l| {
+            let (before, _) = l.split_once(" passed")?;
+            before.rsplit(' ').next()?.parse::<usize>().ok()
+        })
+        .sum()
+}
+
+/// The browser test binaries of rbot_core that must each run tests: the unit tests, known values and
+/// sampled properties (`properties.rs` is proptest, native only, and is empty on wasm).
+const BROWSER_TEST_BINARIES: usize = 3;
+
+fn browser_unit_tests() -> Result<String, String> {
+    let mut c = cmd("wasm-pack");
+    c.args([
+        "test",
+        "--headless",
+        "--chrome",
+        "--chromedriver",
+        CHROMEDRIVER,
+        "crates/rbot_core",
+    ])
+    .env("WASM_BINDGEN_TEST_TIMEOUT", "180");
+    let (ok, out) = run_captured(c)?;
+    let passed = count_passed(&out);
+    if out.contains("skipping") {
+        return Err(
+            "a browser test binary was skipped instead of run (missing run_in_browser?)".to_owned(),
+        );
+    }
+    if !ok {
+        return Err(format!("browser tests failed ({passed} passed)"));
+    }
+    let binaries_with_tests = out
+        .lines()
+        .filter(|l| l.contains("test result: ok.") && count_passed(l) > 0)
+        .count();
+    if binaries_with_tests < BROWSER_TEST_BINARIES {
+        return Err(format!(
+            "only {binaries_with_tests} browser test binaries ran tests ({passed} tests); expected {BROWSER_TEST_BINARIES}"
+        ));
+    }
+    Ok(format!("{passed} tests passed in Chromium"))
+}
+
+fn end_to_end(site: &std::path::Path) -> Result<String, String> {
+    let artefacts = artefacts_dir();
+    std::fs::create_dir_all(&artefacts).map_err(|e| e.to_string())?;
+    let mut c = Command::new("node");
+    c.current_dir(util::root().join("tests/e2e"))
+        .env("PATH", util::path_with_tools())
+        .env("SITE_DIR", site)
+        .env("ARTIFACTS_DIR", &artefacts)
+        .env("CHROMIUM", CHROMIUM)
+        .args(["--test", "--test-reporter=spec", "--test-concurrency=1"]);
+    let (ok, out) = run_captured(c)?;
+    let passed = out
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("ℹ pass "))
+        .and_then(|n| n.trim().parse::<usize>().ok())
+        .unwrap_or(0);
+    if !ok {
+        return Err(format!("end-to-end tests failed ({passed} passed)"));
+    }
+    if passed == 0 {
+        return Err("no end-to-end test ran".to_owned());
+    }
+    Ok(format!("{passed} tests passed"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::count_passed;
+
+    #[test]
+    fn counts_passed_tests_over_binaries() {
+        let out = "test result: ok. 10 passed; 0 failed\nfoo\ntest result: ok. 3 passed; 0 failed; 0 ignored\n\
+                   test result: FAILED. 0 passed; 1 failed";
+        assert_eq!(count_passed(out), 13);
+        assert_eq!(count_passed("nothing"), 0);
+    }
+}

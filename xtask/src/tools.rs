@@ -1,0 +1,192 @@
+//! Installing what the builds and tests need, idempotently and only from package registries:
+//! the wasm32 target (rustup), pinned `wasm-bindgen-cli` and `wasm-pack` (crates.io, into
+//! `target/tools`), Debian packages (Chromium, ChromeDriver, Mesa's lavapipe), and the npm packages
+//! of the browser tests (from the committed `package-lock.json`).
+
+use std::path::Path;
+
+use crate::util::{self, cargo, cmd, exec, has_flag, output};
+
+/// The wasm-bindgen version; must equal the `=` pin in the workspace `Cargo.toml` (checked against
+/// `Cargo.lock`), because the CLI and the library must match exactly.
+pub const WASM_BINDGEN_VERSION: &str = "0.2.130";
+/// The wasm-pack version.
+pub const WASM_PACK_VERSION: &str = "0.15.1";
+/// Debian packages: headless browser, its WebDriver, and the Vulkan software rasterizer (lavapipe).
+pub const DEBIAN_PACKAGES: &[&str] = &["chromium", "chromium-driver", "mesa-vulkan-drivers"];
+/// The browser the tests drive.
+pub const CHROMIUM: &str = "/usr/bin/chromium";
+/// Its WebDriver.
+pub const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
+
+/// `cargo xtask setup [--no-system]`.
+pub fn run(args: &[String]) -> Result<(), String> {
+    util::check_args(args, &["--no-system"], &[])?;
+    ensure_web_build_tools()?;
+    ensure_wasm_pack()?;
+    if !has_flag(args, "--no-system") {
+        ensure_debian_packages()?;
+    }
+    ensure_npm_packages()?;
+    println!("setup: everything is installed");
+    Ok(())
+}
+
+/// What `serve` needs: the wasm32 target and the wasm-bindgen CLI.
+pub fn ensure_web_build_tools() -> Result<(), String> {
+    ensure_wasm_target()?;
+    check_lockfile_pin()?;
+    ensure_wasm_bindgen()
+}
+
+fn ensure_wasm_target() -> Result<(), String> {
+    let installed = output("rustup", &["target", "list", "--installed"]);
+    match installed {
+        Some(list) if list.lines().any(|l| l.trim() == "wasm32-unknown-unknown") => Ok(()),
+        Some(_) => {
+            let mut c = cmd("rustup");
+            c.args(["target", "add", "wasm32-unknown-unknown"]);
+            exec(c)
+        }
+        None => {
+            println!(
+                "setup: rustup not found; assuming the wasm32-unknown-unknown target is installed"
+            );
+            Ok(())
+        }
+    }
+}
+
+/// Fails if `Cargo.lock` resolved a wasm-bindgen other than [`WASM_BINDGEN_VERSION`].
+fn check_lockfile_pin() -> Result<(), String> {
+    let lock = std::fs::read_to_string(util::root().join("Cargo.lock"))
+        .map_err(|e| format!("read Cargo.lock: {e}"))?;
+    let mut lines = lock.lines();
+    while let Some(line) = lines.next() {
+        if line.trim() == "name = \"wasm-bindgen\"" {
+            let version = lines.next().unwrap_or_default().trim();
+            let expected = format!("version = \"{WASM_BINDGEN_VERSION}\"");
+            if version != expected {
+                return Err(format!(
+                    "Cargo.lock has wasm-bindgen {version}, but xtask pins the CLI at {WASM_BINDGEN_VERSION}; \
+                     keep `wasm-bindgen = \"={WASM_BINDGEN_VERSION}\"` in Cargo.toml and xtask/src/tools.rs in sync"
+                ));
+            }
+            return Ok(());
+        }
+    }
+    Err("Cargo.lock has no wasm-bindgen entry".to_owned())
+}
+
+fn tool_version(program: &str) -> Option<String> {
+    output(program, &["--version"]).map(|s| s.trim().to_owned())
+}
+
+fn cargo_install(krate: &str, version: &str, locked: bool) -> Result<(), String> {
+    let mut c = cargo();
+    c.args([
+        "install",
+        krate,
+        "--version",
+        &format!("={version}"),
+        "--root",
+    ])
+    .arg(util::tools_root())
+    .env("CARGO_TARGET_DIR", util::target_dir().join("tools-build"));
+    if locked {
+        c.arg("--locked");
+    }
+    exec(c)
+}
+
+fn ensure_wasm_bindgen() -> Result<(), String> {
+    let want = format!("wasm-bindgen {WASM_BINDGEN_VERSION}");
+    if tool_version("wasm-bindgen").as_deref() == Some(want.as_str()) {
+        return Ok(());
+    }
+    println!("setup: installing wasm-bindgen-cli {WASM_BINDGEN_VERSION} (a few minutes, once)");
+    // `--locked` fails for this release: a locked dependency is missing from the registry.
+    cargo_install("wasm-bindgen-cli", WASM_BINDGEN_VERSION, false)?;
+    match tool_version("wasm-bindgen") {
+        Some(v) if v == want => Ok(()),
+        other => Err(format!(
+            "wasm-bindgen --version gives {other:?} after installing {want}"
+        )),
+    }
+}
+
+/// The pinned wasm-pack (for `wasm-pack test --headless --chrome`).
+pub fn ensure_wasm_pack() -> Result<(), String> {
+    let want = format!("wasm-pack {WASM_PACK_VERSION}");
+    if tool_version("wasm-pack").as_deref() == Some(want.as_str()) {
+        return Ok(());
+    }
+    println!("setup: installing wasm-pack {WASM_PACK_VERSION} (a few minutes, once)");
+    cargo_install("wasm-pack", WASM_PACK_VERSION, true)?;
+    match tool_version("wasm-pack") {
+        Some(v) if v == want => Ok(()),
+        other => Err(format!(
+            "wasm-pack --version gives {other:?} after installing {want}"
+        )),
+    }
+}
+
+fn debian_package_installed(name: &str) -> bool {
+    output("dpkg-query", &["-W", "-f=${Status}", name])
+        .is_some_and(|s| s.trim() == "install ok installed")
+}
+
+/// Chromium, ChromeDriver and lavapipe from Debian (with `sudo -n` when not root).
+pub fn ensure_debian_packages() -> Result<(), String> {
+    if output("dpkg-query", &["--version"]).is_none() {
+        println!(
+            "setup: not a Debian system; install {} yourself",
+            DEBIAN_PACKAGES.join(", ")
+        );
+        return Ok(());
+    }
+    let missing: Vec<&str> = DEBIAN_PACKAGES
+        .iter()
+        .copied()
+        .filter(|p| !debian_package_installed(p))
+        .collect();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    println!("setup: installing Debian packages {}", missing.join(" "));
+    let is_root = output("id", &["-u"]).is_some_and(|s| s.trim() == "0");
+    let apt = |args: &[&str]| {
+        let mut c = if is_root { cmd("apt-get") } else { cmd("sudo") };
+        if !is_root {
+            c.args(["-n", "apt-get"]);
+        }
+        c.args(args).env("DEBIAN_FRONTEND", "noninteractive");
+        c
+    };
+    exec(apt(&["update", "-q"]))?;
+    let mut install = vec!["install", "-y", "-q"];
+    install.extend(&missing);
+    exec(apt(&install))
+}
+
+/// `npm ci` in `tests/e2e` when `node_modules` is missing or older than the lock file.
+pub fn ensure_npm_packages() -> Result<(), String> {
+    let dir = util::root().join("tests/e2e");
+    let lock = dir.join("package-lock.json");
+    let marker = dir.join("node_modules/.package-lock.json");
+    if is_newer_or_equal(&marker, &lock) {
+        return Ok(());
+    }
+    let mut c = cmd("npm");
+    c.args(["ci", "--no-audit", "--no-fund", "--loglevel=error"])
+        .current_dir(&dir);
+    exec(c)
+}
+
+fn is_newer_or_equal(a: &Path, b: &Path) -> bool {
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    match (modified(a), modified(b)) {
+        (Some(ta), Some(tb)) => ta >= tb,
+        _ => false,
+    }
+}
