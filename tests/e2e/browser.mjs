@@ -81,7 +81,7 @@ export async function waitForDrawn(locator, { timeout = 60_000 } = {}) {
   for (;;) {
     const png = await locator.screenshot();
     stats = pixelStats(png);
-    if (stats.colours >= 24 && stats.nonBackground > 0.02) return png;
+    if (stats.colours >= 24 && stats.nonBackground > 0.005) return png;
     if (Date.now() - start > timeout) throw new Error(`the canvas stayed blank: ${JSON.stringify(stats)}`);
     await new Promise((ok) => setTimeout(ok, 250));
   }

@@ -21,50 +21,102 @@ struct Step {
     secs: f64,
 }
 
-/// `cargo xtask test`.
-pub fn run(args: &[String]) -> Result<(), String> {
-    check_args(args, &[], &[])?;
-    let mut steps: Vec<Step> = Vec::new();
-    let mut step = |name: &'static str, f: &mut dyn FnMut() -> Result<String, String>| -> bool {
+/// The outcome of the steps run so far.
+#[derive(Default)]
+struct Runner {
+    steps: Vec<Step>,
+}
+
+impl Runner {
+    /// Runs one step, records its result and duration, returns whether it passed.
+    fn step(&mut self, name: &'static str, f: &mut dyn FnMut() -> Result<String, String>) -> bool {
         println!("\n==== {name} ====");
         let (result, secs) = timed(f);
         if let Err(e) = &result {
             eprintln!("---- {name} FAILED: {e}");
         }
         let ok = result.is_ok();
-        steps.push(Step { name, result, secs });
+        self.steps.push(Step { name, result, secs });
         ok
-    };
+    }
 
-    let setup_ok = step("set-up (tools, Debian and npm packages)", &mut || {
+    /// Prints the summary table; `Err` if any step failed.
+    fn summary(&self) -> Result<(), String> {
+        println!("\n==== summary ====");
+        let mut failed = 0;
+        let mut total = 0.0;
+        for s in &self.steps {
+            total += s.secs;
+            let (mark, detail) = match &s.result {
+                Ok(d) => ("ok  ", d.clone()),
+                Err(e) => {
+                    failed += 1;
+                    ("FAIL", e.lines().next().unwrap_or("").to_owned())
+                }
+            };
+            println!("{mark}  {:>6.1} s  {:<58} {detail}", s.secs, s.name);
+        }
+        println!(
+            "total {:.1} min; browser screenshots in {}",
+            total / 60.0,
+            artefacts_dir().display()
+        );
+        if failed == 0 {
+            println!("all {} steps passed", self.steps.len());
+            Ok(())
+        } else {
+            Err(format!("{failed} of {} steps failed", self.steps.len()))
+        }
+    }
+}
+
+fn cargo_step(
+    args: &[&str],
+    env: &[(&str, std::ffi::OsString)],
+    done: &str,
+) -> Result<String, String> {
+    let mut c = cargo();
+    c.args(args);
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    exec(c).map(|()| done.to_owned())
+}
+
+/// `cargo xtask test`.
+pub fn run(args: &[String]) -> Result<(), String> {
+    check_args(args, &[], &[])?;
+    let mut r = Runner::default();
+    if !r.step("set-up (tools, Debian and npm packages)", &mut || {
         tools::run(&[]).map(|()| "installed".to_owned())
+    }) {
+        return r.summary();
+    }
+    r.step("rustfmt", &mut || {
+        cargo_step(&["fmt", "--all", "--", "--check"], &[], "formatted")
     });
-    if setup_ok {
-        step("rustfmt", &mut || {
-            let mut c = cargo();
-            c.args(["fmt", "--all", "--", "--check"]);
-            exec(c).map(|()| "formatted".to_owned())
-        });
-        step("layering (cargo tree)", &mut || {
-            deps::run().map(|()| "holds".to_owned())
-        });
-        step("clippy -D warnings (native, all targets)", &mut || {
-            let mut c = cargo();
-            c.args([
+    r.step("layering (cargo tree)", &mut || {
+        deps::run().map(|()| "holds".to_owned())
+    });
+    r.step("clippy -D warnings (native, all targets)", &mut || {
+        cargo_step(
+            &[
                 "clippy",
                 "--workspace",
                 "--all-targets",
                 "--",
                 "-D",
                 "warnings",
-            ]);
-            exec(c).map(|()| "clean".to_owned())
-        });
-        step(
-            "clippy -D warnings (wasm32, browser-safe APIs)",
-            &mut || {
-                let mut c = cargo();
-                c.args([
+            ],
+            &[],
+            "clean",
+        )
+    });
+    r.step(
+        "clippy -D warnings (wasm32, browser-safe APIs)",
+        &mut || {
+            cargo_step(
+                &[
                     "clippy",
                     "-p",
                     "rbot_app",
@@ -80,69 +132,46 @@ pub fn run(args: &[String]) -> Result<(), String> {
                     "--",
                     "-D",
                     "warnings",
-                ])
-                .env("CLIPPY_CONF_DIR", util::root().join("xtask/clippy_wasm"));
-                exec(c).map(|()| "clean".to_owned())
-            },
-        );
-        step(
-            "native tests (unit, property, doc, kittest snapshots)",
-            &mut native_tests,
-        );
-        step("rustdoc -D warnings", &mut || {
-            let mut c = cargo();
-            c.args(["doc", "--workspace", "--no-deps", "--exclude", "xtask"])
-                .env("RUSTDOCFLAGS", "-D warnings");
-            exec(c).map(|()| "clean".to_owned())
-        });
-        step(
-            "rbot_core in Chromium (wasm-pack test --headless --chrome)",
-            &mut browser_unit_tests,
-        );
-        let site = web::default_site_dir();
-        let built = step("web build (release)", &mut || {
-            web::build(web::Profile::Release, &site).map(|()| {
-                let bytes = std::fs::metadata(web::wasm_path(&site))
-                    .map(|m| m.len())
-                    .unwrap_or(0);
-                format!("{:.2} MB wasm", bytes as f64 / 1e6)
-            })
-        });
-        if built {
-            step(
-                "browser end-to-end (playwright-core + Chromium)",
-                &mut || end_to_end(&site),
-            );
-        } else {
-            steps_skipped("browser end-to-end: skipped because the web build failed");
-        }
-    }
-
-    println!("\n==== summary ====");
-    let mut failed = 0;
-    let mut total = 0.0;
-    for s in &steps {
-        total += s.secs;
-        let (mark, detail) = match &s.result {
-            Ok(d) => ("ok  ", d.clone()),
-            Err(e) => {
-                failed += 1;
-                ("FAIL", e.lines().next().unwrap_or("").to_owned())
-            }
-        };
-        println!("{mark}  {:>6.1} s  {:<58} {detail}", s.secs, s.name);
-    }
-    println!(
-        "total {:.1} min; browser screenshots in {}",
-        total / 60.0,
-        artefacts_dir().display()
+                ],
+                &[(
+                    "CLIPPY_CONF_DIR",
+                    util::root().join("xtask/clippy_wasm").into_os_string(),
+                )],
+                "clean",
+            )
+        },
     );
-    if failed == 0 {
-        println!("all {} steps passed", steps.len());
-        Ok(())
+    r.step(
+        "native tests (unit, property, doc, kittest snapshots)",
+        &mut native_tests,
+    );
+    r.step("rustdoc -D warnings", &mut || {
+        cargo_step(
+            &["doc", "--workspace", "--no-deps", "--exclude", "xtask"],
+            &[("RUSTDOCFLAGS", "-D warnings".into())],
+            "clean",
+        )
+    });
+    r.step(
+        "rbot_core in Chromium (wasm-pack test --headless --chrome)",
+        &mut browser_unit_tests,
+    );
+    let site = web::default_site_dir();
+    let built = r.step("web build (release)", &mut || {
+        web::build(web::Profile::Release, &site).map(|()| {
+            let bytes = std::fs::metadata(web::wasm_path(&site)).map_or(0, |m| m.len());
+            format!("{:.2} MB wasm", bytes as f64 / 1e6)
+        })
+    });
+    if built {
+        r.step(
+            "browser end-to-end (playwright-core + Chromium)",
+            &mut || end_to_end(&site),
+        );
     } else {
-        Err(format!("{failed} of {} steps failed", steps.len()))
+        steps_skipped("browser end-to-end: skipped because the web build failed");
     }
+    r.summary()
 }
 
 fn steps_skipped(message: &str) {

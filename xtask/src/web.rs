@@ -92,9 +92,7 @@ pub fn build(profile: Profile, out: &std::path::Path) -> Result<(), String> {
     std::fs::copy(root.join("index.html"), out.join("index.html"))
         .map_err(|e| format!("copy index.html: {e}"))?;
     util::copy_dir(&root.join("web"), &out.join("web"))?;
-    let size = std::fs::metadata(wasm_path(out))
-        .map(|m| m.len())
-        .unwrap_or(0);
+    let size = std::fs::metadata(wasm_path(out)).map_or(0, |m| m.len());
     println!(
         "build-web: {} ({:.2} MB of wasm)",
         out.display(),

@@ -5,6 +5,7 @@
 //! screen, its role, label, value and bounds in CSS pixels relative to the canvas. The tests then find
 //! a slider by its label exactly as the native `egui_kittest` tests do, and drag it with the mouse.
 
+use std::fmt::Write as _;
 use std::sync::Arc;
 
 use egui::accesskit::{self, NodeId, TreeUpdate};
@@ -54,7 +55,8 @@ fn widgets_json(update: &TreeUpdate) -> String {
             out.push(',');
         }
         first = false;
-        out.push_str(&format!(
+        write!(
+            out,
             "{{\"role\":{},\"label\":{},\"value\":{},\"numeric\":{},\"x\":{},\"y\":{},\"w\":{},\"h\":{}}}",
             json_string(&format!("{:?}", node.role())),
             label.as_deref().map_or_else(|| "null".to_owned(), json_string),
@@ -64,7 +66,8 @@ fn widgets_json(update: &TreeUpdate) -> String {
             bounds.y0,
             bounds.x1 - bounds.x0,
             bounds.y1 - bounds.y0,
-        ));
+        )
+        .ok();
     }
     out.push(']');
     out
@@ -80,7 +83,9 @@ fn json_string(s: &str) -> String {
             '\n' => out.push_str("\\n"),
             '\r' => out.push_str("\\r"),
             '\t' => out.push_str("\\t"),
-            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
+            c if (c as u32) < 0x20 => {
+                write!(out, "\\u{:04x}", c as u32).ok();
+            }
             c => out.push(c),
         }
     }

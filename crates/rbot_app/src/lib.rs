@@ -27,6 +27,9 @@ mod web;
 /// URL parameters the app itself reads (lessons read the rest).
 pub const APP_KEYS: &[&str] = &["lesson", "embed", "backend"];
 
+/// Called with the new query (without `?`) whenever the view's query changes.
+pub type QueryCallback = Box<dyn FnMut(&str)>;
+
 /// How the app is started.
 pub struct AppOptions {
     /// The URL query to start from (with or without `?`).
@@ -37,7 +40,7 @@ pub struct AppOptions {
     /// `https://example.org/rbot/index.html`.
     pub base_url: String,
     /// Called with the new query (without `?`) whenever the state's query changes.
-    pub on_query_change: Option<Box<dyn FnMut(&str)>>,
+    pub on_query_change: Option<QueryCallback>,
 }
 
 impl Default for AppOptions {
@@ -69,7 +72,7 @@ pub struct RbotApp {
     unknown_lesson: Option<String>,
     base_url: String,
     last_query: String,
-    on_query_change: Option<Box<dyn FnMut(&str)>>,
+    on_query_change: Option<QueryCallback>,
     show_index: bool,
     flags: Rc<RefCell<HostFlags>>,
 }
@@ -331,6 +334,9 @@ impl RbotApp {
 
     /// Draws one frame of the app into `ui` (everything [`eframe::App::ui`] does, without eframe, so
     /// that tests and hosts can embed it).
+    ///
+    /// # Panics
+    /// Only on purpose: when the host set [`HostFlags::panic_next_frame`] to test its error overlay.
     pub fn frame_ui(&mut self, ui: &mut Ui) {
         {
             let mut flags = self.flags.borrow_mut();

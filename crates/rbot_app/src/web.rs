@@ -23,25 +23,24 @@ fn show_panic_overlay(message: &str) {
         return;
     };
     let Some(body) = document.body() else { return };
-    let overlay = match document.get_element_by_id(PANIC_OVERLAY_ID) {
-        Some(existing) => existing,
-        None => {
-            let Ok(el) = document.create_element("div") else {
-                return;
-            };
-            el.set_id(PANIC_OVERLAY_ID);
-            el.set_class_name("rbot-error-overlay");
-            el.set_attribute("role", "alert").ok();
-            // Inline style as a fallback when the page does not load rbot.css.
-            el.set_attribute(
-                "style",
-                "position:fixed;left:0;right:0;top:0;z-index:2147483647;padding:12px 16px;\
-                 background:#5c1a1a;color:#fff;font:14px/1.4 system-ui,sans-serif;white-space:pre-wrap",
-            )
-            .ok();
-            body.append_child(&el).ok();
-            el
-        }
+    let overlay = if let Some(existing) = document.get_element_by_id(PANIC_OVERLAY_ID) {
+        existing
+    } else {
+        let Ok(el) = document.create_element("div") else {
+            return;
+        };
+        el.set_id(PANIC_OVERLAY_ID);
+        el.set_class_name("rbot-error-overlay");
+        el.set_attribute("role", "alert").ok();
+        // Inline style as a fallback when the page does not load rbot.css.
+        el.set_attribute(
+            "style",
+            "position:fixed;left:0;right:0;top:0;z-index:2147483647;padding:12px 16px;\
+             background:#5c1a1a;color:#fff;font:14px/1.4 system-ui,sans-serif;white-space:pre-wrap",
+        )
+        .ok();
+        body.append_child(&el).ok();
+        el
     };
     overlay.set_text_content(Some(&format!(
         "rbot stopped because of an internal error (a bug — please report it):\n{message}\n\
@@ -74,10 +73,6 @@ pub struct WebHandle {
 impl WebHandle {
     /// Installs the panic overlay hook (first), the console logger and eframe's panic handler.
     #[wasm_bindgen(constructor)]
-    #[expect(
-        clippy::new_without_default,
-        reason = "wasm-bindgen constructors take no Default"
-    )]
     pub fn new() -> Self {
         install_panic_overlay_hook();
         eframe::WebLogger::init(log::LevelFilter::Warn).ok();

@@ -30,6 +30,7 @@ pub fn wrap_to_pi(angle_rad: f64) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]

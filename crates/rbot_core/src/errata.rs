@@ -212,6 +212,7 @@ pub fn check_ellipsoid(lengths: &[f64], q: &[f64], samples: usize) -> Option<Err
 pub const SECTION_4_5: [Erratum; 3] = [FK_2R, JACOBIAN_2R, ELLIPSOID];
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]

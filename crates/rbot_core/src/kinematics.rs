@@ -295,6 +295,7 @@ pub fn planar_jacobian(lengths: &[f64], q: &[f64]) -> DMatrix<f64> {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
     use std::f64::consts::{FRAC_PI_2, PI};

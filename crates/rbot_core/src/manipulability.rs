@@ -374,6 +374,7 @@ pub fn planar_report(lengths: &[f64], q: &[f64]) -> Result<PlanarReport, Manipul
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]

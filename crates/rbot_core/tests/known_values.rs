@@ -1,5 +1,10 @@
 //! Known values derived by hand (derivations in the comments), run natively and in the browser.
 
+#![allow(
+    clippy::float_cmp,
+    reason = "exact zeros and infinities at singularities are the contract under test"
+)]
+
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 #[cfg(target_arch = "wasm32")]
@@ -33,7 +38,7 @@ fn two_link_measure_is_l1_l2_sin_theta2() {
 #[test]
 fn two_link_singular_values_are_the_golden_ratio() {
     let m = analyze(&planar_jacobian(&[1.0, 1.0], &[0.0, deg(90.0)])).unwrap();
-    let phi = (1.0 + 5f64.sqrt()) / 2.0;
+    let phi = 0.5 * (1.0 + 5f64.sqrt());
     assert_relative_eq!(m.singular_values[0], phi, epsilon = 1e-12);
     assert_relative_eq!(m.singular_values[1], 1.0 / phi, epsilon = 1e-12);
     assert_relative_eq!(m.condition_number, phi * phi, epsilon = 1e-12);

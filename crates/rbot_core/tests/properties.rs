@@ -1,6 +1,10 @@
 //! Property tests (proptest, native only) of the planar kinematics and manipulability identities.
 //! The same checks run in the browser on seeded samples (`sampled_properties.rs`).
 
+#![allow(
+    clippy::float_cmp,
+    reason = "exact zeros and infinities at singularities are the contract under test"
+)]
 #![cfg(not(target_arch = "wasm32"))]
 
 mod common;

@@ -1,6 +1,11 @@
 //! The property checks of `common` on seeded random arms: runs natively and, through
 //! `wasm-pack test --headless --chrome`, in a real browser (where proptest is not used).
 
+#![allow(
+    clippy::float_cmp,
+    reason = "exact zeros and infinities at singularities are the contract under test"
+)]
+
 mod common;
 
 #[cfg(target_arch = "wasm32")]

@@ -110,6 +110,7 @@ fn feedback_ui(ui: &mut Ui, feedback: Option<&Feedback>) {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
 

@@ -8,6 +8,8 @@
 /// use rbot_lessons::format::number;
 /// assert_eq!(number(1.0, 4), "1.000");
 /// assert_eq!(number(-0.61803, 3), "-0.618");
+/// assert_eq!(number(0.0012345, 3), "0.00123");
+/// assert_eq!(number(12345.6, 3), "12346");
 /// assert_eq!(number(1.2e-17, 3), "1.20e-17");
 /// assert_eq!(number(0.0, 3), "0");
 /// assert_eq!(number(f64::INFINITY, 3), "∞");
@@ -30,9 +32,14 @@ pub fn number(x: f64, significant: usize) -> String {
     }
     let magnitude = x.abs();
     if (1e-3..1e5).contains(&magnitude) {
-        // Digits before the decimal point: floor(log10) + 1 (≤ 5 here).
-        let int_digits = magnitude.log10().floor() as i32 + 1;
-        let decimals = usize::try_from((significant as i32 - int_digits).max(0)).unwrap_or(0);
+        // With the decimal exponent e = ⌊log₁₀ |x|⌋ ∈ [−3, 4], `significant` digits need
+        // significant − 1 − e decimals; `powers` counts the powers of ten ≤ |x| from 10⁻², so
+        // e = powers − 3.
+        let powers = [1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4]
+            .iter()
+            .filter(|&&p| magnitude >= p)
+            .count();
+        let decimals = (significant + 2).saturating_sub(powers);
         format!("{x:.decimals$}")
     } else {
         let decimals = significant - 1;

@@ -15,6 +15,7 @@ pub fn lesson_by_id(id: &str) -> Option<Box<dyn Lesson>> {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
 

@@ -239,7 +239,7 @@ pub fn format_number(x: f64, decimals: usize) -> String {
         }
     }
     if s == "-0" {
-        s = "0".to_owned();
+        "0".clone_into(&mut s);
     }
     s
 }
@@ -253,7 +253,10 @@ pub fn format_list(values: impl IntoIterator<Item = f64>, decimals: usize) -> St
         .join(",")
 }
 
-/// Parses one finite number within `range` (inclusive). The error is a reason for a [`ParamIssue`].
+/// Parses one finite number within `range` (inclusive).
+///
+/// # Errors
+/// A reason for a [`ParamIssue`]: not a number, not finite, or out of range.
 pub fn parse_number(value: &str, range: std::ops::RangeInclusive<f64>) -> Result<f64, String> {
     let v: f64 = value
         .trim()
@@ -274,6 +277,9 @@ pub fn parse_number(value: &str, range: std::ops::RangeInclusive<f64>) -> Result
 }
 
 /// Parses a comma-separated list of exactly `expected_len` finite numbers, each within `range`.
+///
+/// # Errors
+/// A reason for a [`ParamIssue`]: too long, wrong length, or which entry is bad and why.
 pub fn parse_list(
     value: &str,
     expected_len: usize,
@@ -297,6 +303,7 @@ pub fn parse_list(
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
 

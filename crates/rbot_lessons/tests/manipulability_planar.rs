@@ -1,6 +1,11 @@
 //! Behaviour of the `manipulability_planar` lesson, driven through AccessKit like a student would:
 //! find the sliders by their labels, move them, read the values shown.
 
+#![allow(
+    clippy::float_cmp,
+    reason = "the values shown are compared exactly on purpose"
+)]
+
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, Queryable as _};
@@ -53,7 +58,7 @@ fn moving_the_elbow_slider_to_zero_shows_a_singular_configuration() {
         .set_value_accesskit(0.0);
     h.run();
 
-    assert_eq!(h.state().joint_angles_rad()[1], 0.0);
+    assert!(h.state().joint_angles_rad()[1].abs() < 1e-12, "θ2 is 0");
     assert_eq!(
         shown(&h, "w = √det(J Jᵀ)"),
         "0",

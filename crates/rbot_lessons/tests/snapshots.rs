@@ -3,6 +3,11 @@
 //! A lesson added to the registry is covered here the moment it is registered (and fails until its
 //! snapshot is reviewed and committed).
 
+#![allow(
+    clippy::float_cmp,
+    reason = "the values shown are compared exactly on purpose"
+)]
+
 use egui_kittest::SnapshotResults;
 use rbot_test_support::{NARROW, WIDE, harness_builder};
 

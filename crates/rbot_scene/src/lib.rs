@@ -11,6 +11,7 @@
 //!
 //! The 3D viewport (wgpu inside egui, depth buffer, orbit camera) lands with the chapter-3 lessons.
 
+pub mod convert;
 pub mod fonts;
 pub mod palette;
 pub mod view2d;

@@ -242,6 +242,10 @@ impl Painter2d {
 
     /// A grid with "nice" spacing (1, 2 or 5 × 10ᵏ world units, at least `min_spacing_px` apart), the
     /// two lines through the origin emphasised.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "grid indices of the visible window are small integers"
+    )]
     pub fn grid(&self, min_spacing_px: f32, color: Color32, axis_color: Color32) {
         let spacing = nice_spacing(min_spacing_px / self.pixels_per_unit);
         let (lo, hi) = self.visible_world();
@@ -343,6 +347,11 @@ impl Painter2d {
     }
 
     /// A dashed circle of world radius `radius`.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "the dash count is clamped to 8..=2048 right after the cast"
+    )]
     pub fn dashed_circle(&self, center: Vec2, radius: f32, stroke: Stroke, dash_px: f32) {
         let c = self.to_screen(center);
         let r = radius * self.pixels_per_unit;
@@ -499,6 +508,7 @@ pub fn nice_spacing(min: f32) -> f32 {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
 

@@ -1,6 +1,11 @@
 //! The whole app (the `eframe::App`, as the web and native builds run it) driven through AccessKit:
 //! the index, URL routing, reporting of bad parameters, embed mode, and snapshots of each.
 
+#![allow(
+    clippy::float_cmp,
+    reason = "the values shown are compared exactly on purpose"
+)]
+
 use std::cell::RefCell;
 use std::rc::Rc;
 

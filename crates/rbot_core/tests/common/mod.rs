@@ -7,6 +7,14 @@
     dead_code,
     reason = "each test binary uses a subset of the shared checks"
 )]
+#![allow(
+    clippy::needless_range_loop,
+    reason = "indices mirror σᵢ in the formulas"
+)]
+#![allow(
+    clippy::float_cmp,
+    reason = "exact zeros at singularities are the contract under test"
+)]
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rbot_core::kinematics::{planar_fk, planar_jacobian, planar_joint_positions};
@@ -36,7 +44,8 @@ impl SplitMix64 {
 
     /// Uniform integer in [lo, hi].
     pub fn int(&mut self, lo: usize, hi: usize) -> usize {
-        lo + (self.next_u64() % (hi - lo + 1) as u64) as usize
+        let span = u64::try_from(hi - lo + 1).expect("a small range");
+        lo + usize::try_from(self.next_u64() % span).expect("below the span")
     }
 
     /// A random planar arm: 1–6 links of length 0.1–3, angles in (−2π, 2π).

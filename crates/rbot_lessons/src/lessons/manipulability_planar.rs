@@ -11,10 +11,12 @@ use egui::{Align2, RichText, Slider, Stroke, Ui, Vec2 as EVec2};
 use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
 use rbot_core::errata;
 use rbot_core::kinematics::PlanarArm;
-use rbot_core::manipulability::{PlanarReport, planar_report, planar_sweep};
+use rbot_core::manipulability::{
+    Ellipse2, Manipulability, PlanarReport, planar_report, planar_sweep,
+};
 use rbot_scene::glam::Vec2;
 use rbot_scene::palette::Palette;
-use rbot_scene::{Camera2d, View2d};
+use rbot_scene::{Camera2d, Painter2d, View2d, convert};
 
 use crate::exercise::{ExerciseState, Feedback, numeric_exercise_ui, state_exercise_ui};
 use crate::format;
@@ -229,7 +231,7 @@ impl ManipulabilityPlanar {
 
     fn home_camera(&self) -> Camera2d {
         let reach: f64 = self.lengths().iter().sum();
-        Camera2d::new(Vec2::ZERO, (1.6 * reach) as f32)
+        Camera2d::new(Vec2::ZERO, convert::f(1.6 * reach))
     }
 
     fn arm_mut(&mut self) -> &mut ArmState {
@@ -464,155 +466,10 @@ impl ManipulabilityPlanar {
         let palette = Palette::for_ui(ui);
         let home = self.home_camera();
         let mut camera = self.camera.unwrap_or(home);
-        let lengths = self.lengths().to_vec();
-        let reach: f64 = lengths.iter().sum();
-        let inner = PlanarArm::new(lengths.clone()).map_or(0.0, |a| a.inner_reach());
-        let m = &report.manipulability;
-        let points: Vec<Vec2> = report
-            .joint_positions
-            .iter()
-            .map(|&(x, y)| Vec2::new(x as f32, y as f32))
-            .collect();
-        let tip = points.last().copied().unwrap_or(Vec2::ZERO);
-        let ellipse_mode = self.ellipse;
-        let force_scale = self.force_scale as f32;
-        let show_workspace = self.show_workspace;
-        let hovered = self.hovered_joint;
-
-        let (view, ()) = View2d::new(&mut camera, home).size(size).show(ui, |p| {
-            p.grid(40.0, palette.grid, palette.grid_axis);
-            if show_workspace {
-                p.dashed_circle(
-                    Vec2::ZERO,
-                    reach as f32,
-                    Stroke::new(1.0, palette.workspace),
-                    6.0,
-                );
-                if inner > 0.0 {
-                    p.dashed_circle(
-                        Vec2::ZERO,
-                        inner as f32,
-                        Stroke::new(1.0, palette.workspace),
-                        6.0,
-                    );
-                }
-            }
-            p.axes(0.25 * reach as f32, palette.axis_x, palette.axis_y);
-
-            // Ellipses under the arm so the links stay visible.
-            if ellipse_mode.force() {
-                let force = m.force_ellipsoid();
-                if let Some(e) = force.ellipse() {
-                    if e.semi_major.is_finite() {
-                        p.ellipse(
-                            tip,
-                            force_scale * e.semi_major as f32,
-                            force_scale * e.semi_minor as f32,
-                            e.angle() as f32,
-                            palette.force_fill,
-                            Stroke::new(2.0, palette.force),
-                        );
-                    } else {
-                        // Unbounded along the singular direction: the structure holds any force there.
-                        let dir = Vec2::new(e.major_axis.x as f32, e.major_axis.y as f32);
-                        p.line_through(tip, dir, Stroke::new(2.0, palette.force));
-                        if e.semi_minor.is_finite() {
-                            let across = Vec2::new(e.minor_axis.x as f32, e.minor_axis.y as f32);
-                            let half = force_scale * e.semi_minor as f32;
-                            p.segment(
-                                tip - across * half,
-                                tip + across * half,
-                                Stroke::new(2.0, palette.force),
-                            );
-                        }
-                        p.label(
-                            tip + dir * (0.45 * reach as f32),
-                            EVec2::new(62.0, 0.0),
-                            "force ellipse: ∞",
-                            palette.force,
-                        );
-                    }
-                }
-            }
-            if ellipse_mode.velocity() {
-                if let Some(e) = m.velocity_ellipsoid().ellipse() {
-                    p.ellipse(
-                        tip,
-                        e.semi_major as f32,
-                        e.semi_minor as f32,
-                        e.angle() as f32,
-                        palette.velocity_fill,
-                        Stroke::new(2.0, palette.velocity),
-                    );
-                    let major = Vec2::new(e.major_axis.x as f32, e.major_axis.y as f32)
-                        * e.semi_major as f32;
-                    let minor = Vec2::new(e.minor_axis.x as f32, e.minor_axis.y as f32)
-                        * e.semi_minor as f32;
-                    let thin = Stroke::new(1.0, palette.velocity);
-                    p.segment(tip - major, tip + major, thin);
-                    p.segment(tip - minor, tip + minor, thin);
-                }
-            }
-            for d in m.singular_directions() {
-                let dir = Vec2::new(d[0] as f32, d[1] as f32) * (0.3 * reach as f32);
-                let stroke = Stroke::new(2.5, palette.singular);
-                p.arrow(tip, dir, stroke);
-                p.arrow(tip, -dir, stroke);
-            }
-
-            // The arm.
-            p.ground(Vec2::ZERO, 12.0, palette.base);
-            for (k, w) in points.windows(2).enumerate() {
-                let highlighted = hovered == Some(k);
-                let fill = if highlighted {
-                    palette.joint
-                } else {
-                    palette.link
-                };
-                p.link(
-                    w[0],
-                    w[1],
-                    12.0,
-                    fill,
-                    Stroke::new(1.0, palette.link_outline),
-                );
-            }
-            for (k, &pt) in points
-                .iter()
-                .enumerate()
-                .take(points.len().saturating_sub(1))
-            {
-                let r = if hovered == Some(k) { 7.0 } else { 5.0 };
-                p.disc(pt, r, palette.joint, Stroke::new(1.0, palette.link_outline));
-                p.label(
-                    pt,
-                    EVec2::new(-14.0, -14.0),
-                    &format!("θ{}", k + 1),
-                    palette.text,
-                );
-            }
-            p.disc(
-                tip,
-                4.0,
-                palette.tip,
-                Stroke::new(1.0, palette.link_outline),
-            );
-
-            let mut legend = String::new();
-            if ellipse_mode.velocity() {
-                legend.push_str("blue: velocity ellipse, ‖dθ/dt‖ ≤ 1 rad/s, to scale (m/s)\n");
-            }
-            if ellipse_mode.force() {
-                legend.push_str(&format!(
-                    "orange: force ellipse, ‖τ‖ ≤ 1 N·m, scale ×{}\n",
-                    format_number(f64::from(force_scale), 2)
-                ));
-            }
-            if m.is_singular() {
-                legend.push_str("red: direction the tip cannot move\n");
-            }
-            p.overlay_text(Align2::LEFT_TOP, legend.trim_end(), palette.text);
-        });
+        let scene = Scene::new(self, report, palette);
+        let (view, ()) = View2d::new(&mut camera, home)
+            .size(size)
+            .show(ui, |p| scene.draw(p));
         if let Some(w) = view.hover_world {
             ui.painter().text(
                 view.response.rect.left_bottom() + EVec2::new(8.0, -8.0),
@@ -694,117 +551,13 @@ impl ManipulabilityPlanar {
     }
 
     fn exercises_ui(&mut self, ui: &mut Ui) {
-        let lengths = self.lengths().to_vec();
-        let dof = lengths.len();
-        let q = self.joint_angles_rad().to_vec();
-        let w_at = |q_deg: &[f64]| {
-            let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
-            rbot_core::manipulability::yoshikawa(&rbot_core::kinematics::planar_jacobian(
-                &lengths, &q,
-            ))
-        };
-
         ui.label(RichText::new("Exercises (homework 16)").strong());
+        let lengths = self.lengths().to_vec();
+        let q = self.joint_angles_rad().to_vec();
         let [ex1, ex2, ex3] = &mut self.exercises;
-
-        numeric_exercise_ui(
-            ui,
-            "1",
-            "Hold every joint except θ2 at 0° and vary θ2 between 0° and 180°. At which θ2 is the \
-             ellipse largest (w maximal) for the current link lengths?",
-            "°",
-            ex1,
-            |answer| {
-                if !(0.0..=180.0).contains(&answer) {
-                    return Feedback::Incorrect("Give an angle between 0° and 180°.".to_owned());
-                }
-                let pose = |t2: f64| {
-                    let mut p = vec![0.0; dof];
-                    p[1] = t2;
-                    p
-                };
-                let best = (0..=1800)
-                    .map(|k| w_at(&pose(f64::from(k) * 0.1)))
-                    .fold(0.0, f64::max);
-                let w = w_at(&pose(answer));
-                if best > 0.0 && w >= best * (1.0 - 1e-3) {
-                    Feedback::Correct(format!(
-                        "w({}) = {}, the largest on this sweep. The ellipse is largest when the links \
-                         are closest to perpendicular, and shrinks to a segment at 0° and 180°.",
-                        format::degrees(answer.to_radians()),
-                        format::number(w, 4)
-                    ))
-                } else {
-                    Feedback::Incorrect(format!(
-                        "w = {} there, but the sweep reaches {}. Set θ2 with the slider and watch the plot.",
-                        format::number(w, 4),
-                        format::number(best, 4)
-                    ))
-                }
-            },
-        );
-
-        numeric_exercise_ui(
-            ui,
-            "2",
-            "Set θ1 = 90° and every other joint to 0°. What is w, and what does the ellipse look like?",
-            "w",
-            ex2,
-            |answer| {
-                let mut pose = vec![0.0; dof];
-                pose[0] = 90.0;
-                let w = w_at(&pose);
-                if (answer - w).abs() <= 1e-3 + 1e-2 * w.abs() {
-                    Feedback::Correct(
-                        "The arm is stretched straight up: every column of J is horizontal, the tip \
-                         cannot move along the arm, and the ellipse is a horizontal segment."
-                            .to_owned(),
-                    )
-                } else {
-                    Feedback::Incorrect(
-                        "Press the pose buttons or set the sliders and read w from the table."
-                            .to_owned(),
-                    )
-                }
-            },
-        );
-
-        state_exercise_ui(
-            ui,
-            "3",
-            "Find a singular pose in which the tip is not at full reach (for the 3R arm: two joints at \
-             180°, one at 0°, or any other fold). Pose the arm with the sliders, then press Check.",
-            ex3,
-            || {
-                let Ok(arm) = PlanarArm::new(lengths.clone()) else {
-                    return Feedback::Invalid("The link lengths are not valid.".to_owned());
-                };
-                let Ok((x, y, _)) = arm.fk(&q) else {
-                    return Feedback::Invalid("The joint angles are not valid.".to_owned());
-                };
-                let w = rbot_core::manipulability::yoshikawa(
-                    &rbot_core::kinematics::planar_jacobian(&lengths, &q),
-                );
-                let distance = x.hypot(y);
-                if w != 0.0 {
-                    Feedback::Incorrect(format!(
-                        "w = {} here: this pose is not singular.",
-                        format::number(w, 3)
-                    ))
-                } else if distance >= arm.reach() - 1e-6 {
-                    Feedback::Incorrect(
-                        "Singular, but the arm is fully stretched. Fold a joint back instead."
-                            .to_owned(),
-                    )
-                } else {
-                    Feedback::Correct(format!(
-                        "w = 0 with the tip {} from the base (reach {}): folded links are collinear too.",
-                        format::number(distance, 3),
-                        format::number(arm.reach(), 3)
-                    ))
-                }
-            },
-        );
+        exercise_largest_ellipse(ui, ex1, &lengths);
+        exercise_stretched_measure(ui, ex2, &lengths);
+        exercise_folded_pose(ui, ex3, &lengths, &q);
     }
 
     fn errata_ui(&self, ui: &mut Ui) {
@@ -853,6 +606,300 @@ impl ManipulabilityPlanar {
                     });
                 }
             });
+    }
+}
+
+/// Yoshikawa's measure of the arm with `lengths` at `q_deg` (degrees).
+fn measure_at_deg(lengths: &[f64], q_deg: &[f64]) -> f64 {
+    let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
+    rbot_core::manipulability::yoshikawa(&rbot_core::kinematics::planar_jacobian(lengths, &q))
+}
+
+/// Homework 16, first part: the θ2 that maximises w with every other joint at 0.
+fn exercise_largest_ellipse(ui: &mut Ui, ex1: &mut ExerciseState, lengths: &[f64]) {
+    let dof = lengths.len();
+    let w_at = |q_deg: &[f64]| measure_at_deg(lengths, q_deg);
+    numeric_exercise_ui(
+        ui,
+        "1",
+        "Hold every joint except θ2 at 0° and vary θ2 between 0° and 180°. At which θ2 is the \
+         ellipse largest (w maximal) for the current link lengths?",
+        "°",
+        ex1,
+        |answer| {
+            if !(0.0..=180.0).contains(&answer) {
+                return Feedback::Incorrect("Give an angle between 0° and 180°.".to_owned());
+            }
+            let pose = |t2: f64| {
+                let mut p = vec![0.0; dof];
+                p[1] = t2;
+                p
+            };
+            let best = (0..=1800)
+                .map(|k| w_at(&pose(f64::from(k) * 0.1)))
+                .fold(0.0, f64::max);
+            let w = w_at(&pose(answer));
+            if best > 0.0 && w >= best * (1.0 - 1e-3) {
+                Feedback::Correct(format!(
+                    "w({}) = {}, the largest on this sweep. The ellipse is largest when the links \
+                     are closest to perpendicular, and shrinks to a segment at 0° and 180°.",
+                    format::degrees(answer.to_radians()),
+                    format::number(w, 4)
+                ))
+            } else {
+                Feedback::Incorrect(format!(
+                    "w = {} there, but the sweep reaches {}. Set θ2 with the slider and watch the plot.",
+                    format::number(w, 4),
+                    format::number(best, 4)
+                ))
+            }
+        },
+    );
+}
+
+/// Homework 16, second part: w with θ1 = 90° and the rest 0 (stretched upwards).
+fn exercise_stretched_measure(ui: &mut Ui, ex2: &mut ExerciseState, lengths: &[f64]) {
+    let dof = lengths.len();
+    let w_at = |q_deg: &[f64]| measure_at_deg(lengths, q_deg);
+    numeric_exercise_ui(
+        ui,
+        "2",
+        "Set θ1 = 90° and every other joint to 0°. What is w, and what does the ellipse look like?",
+        "w",
+        ex2,
+        |answer| {
+            let mut pose = vec![0.0; dof];
+            pose[0] = 90.0;
+            let w = w_at(&pose);
+            if (answer - w).abs() <= 1e-3 + 1e-2 * w.abs() {
+                Feedback::Correct(
+                    "The arm is stretched straight up: every column of J is horizontal, the tip \
+                     cannot move along the arm, and the ellipse is a horizontal segment."
+                        .to_owned(),
+                )
+            } else {
+                Feedback::Incorrect(
+                    "Press the pose buttons or set the sliders and read w from the table."
+                        .to_owned(),
+                )
+            }
+        },
+    );
+}
+
+/// Homework 16, third part: a singular pose that is not fully stretched, checked on the sliders.
+fn exercise_folded_pose(ui: &mut Ui, ex3: &mut ExerciseState, lengths: &[f64], q: &[f64]) {
+    state_exercise_ui(
+        ui,
+        "3",
+        "Find a singular pose in which the tip is not at full reach (for the 3R arm: two joints at \
+         180°, one at 0°, or any other fold). Pose the arm with the sliders, then press Check.",
+        ex3,
+        || {
+            let Ok(arm) = PlanarArm::new(lengths.to_vec()) else {
+                return Feedback::Invalid("The link lengths are not valid.".to_owned());
+            };
+            let Ok((x, y, _)) = arm.fk(q) else {
+                return Feedback::Invalid("The joint angles are not valid.".to_owned());
+            };
+            let w = rbot_core::manipulability::yoshikawa(&rbot_core::kinematics::planar_jacobian(
+                lengths, q,
+            ));
+            let distance = x.hypot(y);
+            if w != 0.0 {
+                Feedback::Incorrect(format!(
+                    "w = {} here: this pose is not singular.",
+                    format::number(w, 3)
+                ))
+            } else if distance >= arm.reach() - 1e-6 {
+                Feedback::Incorrect(
+                    "Singular, but the arm is fully stretched. Fold a joint back instead."
+                        .to_owned(),
+                )
+            } else {
+                Feedback::Correct(format!(
+                    "w = 0 with the tip {} from the base (reach {}): folded links are collinear too.",
+                    format::number(distance, 3),
+                    format::number(arm.reach(), 3)
+                ))
+            }
+        },
+    );
+}
+
+/// What the 2D view draws, converted to render precision once per frame.
+struct Scene<'a> {
+    palette: Palette,
+    manipulability: &'a Manipulability,
+    points: Vec<Vec2>,
+    tip: Vec2,
+    reach: f32,
+    inner_reach: f32,
+    ellipse: EllipseMode,
+    force_scale: f32,
+    show_workspace: bool,
+    hovered_joint: Option<usize>,
+}
+
+fn axis(e: &Ellipse2) -> (Vec2, Vec2) {
+    (
+        convert::vec2(e.major_axis.x, e.major_axis.y),
+        convert::vec2(e.minor_axis.x, e.minor_axis.y),
+    )
+}
+
+impl<'a> Scene<'a> {
+    fn new(lesson: &ManipulabilityPlanar, report: &'a PlanarReport, palette: Palette) -> Self {
+        let lengths = lesson.lengths();
+        let points: Vec<Vec2> = report
+            .joint_positions
+            .iter()
+            .map(|&(x, y)| convert::vec2(x, y))
+            .collect();
+        Self {
+            palette,
+            manipulability: &report.manipulability,
+            tip: points.last().copied().unwrap_or(Vec2::ZERO),
+            points,
+            reach: convert::f(lengths.iter().sum()),
+            inner_reach: convert::f(
+                PlanarArm::new(lengths.to_vec()).map_or(0.0, |a| a.inner_reach()),
+            ),
+            ellipse: lesson.ellipse,
+            force_scale: convert::f(lesson.force_scale),
+            show_workspace: lesson.show_workspace,
+            hovered_joint: lesson.hovered_joint,
+        }
+    }
+
+    fn draw(&self, p: &Painter2d) {
+        let palette = &self.palette;
+        p.grid(40.0, palette.grid, palette.grid_axis);
+        if self.show_workspace {
+            let stroke = Stroke::new(1.0, palette.workspace);
+            p.dashed_circle(Vec2::ZERO, self.reach, stroke, 6.0);
+            if self.inner_reach > 0.0 {
+                p.dashed_circle(Vec2::ZERO, self.inner_reach, stroke, 6.0);
+            }
+        }
+        p.axes(0.25 * self.reach, palette.axis_x, palette.axis_y);
+        // Ellipses under the arm so that the links stay visible.
+        if self.ellipse.force() {
+            self.draw_force_ellipse(p);
+        }
+        if self.ellipse.velocity() {
+            self.draw_velocity_ellipse(p);
+        }
+        for d in self.manipulability.singular_directions() {
+            let dir = convert::vec2(d[0], d[1]) * (0.3 * self.reach);
+            let stroke = Stroke::new(2.5, palette.singular);
+            p.arrow(self.tip, dir, stroke);
+            p.arrow(self.tip, -dir, stroke);
+        }
+        self.draw_arm(p);
+        p.overlay_text(Align2::LEFT_TOP, &self.legend(), palette.text);
+    }
+
+    fn draw_force_ellipse(&self, p: &Painter2d) {
+        let palette = &self.palette;
+        let Some(e) = self.manipulability.force_ellipsoid().ellipse() else {
+            return;
+        };
+        let (major, minor) = axis(&e);
+        let stroke = Stroke::new(2.0, palette.force);
+        if e.semi_major.is_finite() {
+            p.ellipse(
+                self.tip,
+                self.force_scale * convert::f(e.semi_major),
+                self.force_scale * convert::f(e.semi_minor),
+                convert::f(e.angle()),
+                palette.force_fill,
+                stroke,
+            );
+            return;
+        }
+        // Unbounded along the singular direction: the structure holds any force there.
+        p.line_through(self.tip, major, stroke);
+        if e.semi_minor.is_finite() {
+            let half = self.force_scale * convert::f(e.semi_minor);
+            p.segment(self.tip - minor * half, self.tip + minor * half, stroke);
+        }
+        p.label(
+            self.tip + major * (0.45 * self.reach),
+            EVec2::new(62.0, 0.0),
+            "force ellipse: ∞",
+            palette.force,
+        );
+    }
+
+    fn draw_velocity_ellipse(&self, p: &Painter2d) {
+        let palette = &self.palette;
+        let Some(e) = self.manipulability.velocity_ellipsoid().ellipse() else {
+            return;
+        };
+        let (major, minor) = axis(&e);
+        p.ellipse(
+            self.tip,
+            convert::f(e.semi_major),
+            convert::f(e.semi_minor),
+            convert::f(e.angle()),
+            palette.velocity_fill,
+            Stroke::new(2.0, palette.velocity),
+        );
+        let (major, minor) = (
+            major * convert::f(e.semi_major),
+            minor * convert::f(e.semi_minor),
+        );
+        let thin = Stroke::new(1.0, palette.velocity);
+        p.segment(self.tip - major, self.tip + major, thin);
+        p.segment(self.tip - minor, self.tip + minor, thin);
+    }
+
+    fn draw_arm(&self, p: &Painter2d) {
+        let palette = &self.palette;
+        let outline = Stroke::new(1.0, palette.link_outline);
+        p.ground(Vec2::ZERO, 12.0, palette.base);
+        for (k, w) in self.points.windows(2).enumerate() {
+            let fill = if self.hovered_joint == Some(k) {
+                palette.joint
+            } else {
+                palette.link
+            };
+            p.link(w[0], w[1], 12.0, fill, outline);
+        }
+        let joints = self.points.len().saturating_sub(1);
+        for (k, &pt) in self.points.iter().enumerate().take(joints) {
+            let r = if self.hovered_joint == Some(k) {
+                7.0
+            } else {
+                5.0
+            };
+            p.disc(pt, r, palette.joint, outline);
+            p.label(
+                pt,
+                EVec2::new(-14.0, -14.0),
+                &format!("θ{}", k + 1),
+                palette.text,
+            );
+        }
+        p.disc(self.tip, 4.0, palette.tip, outline);
+    }
+
+    fn legend(&self) -> String {
+        let mut lines = Vec::new();
+        if self.ellipse.velocity() {
+            lines.push("blue: velocity ellipse, ‖dθ/dt‖ ≤ 1 rad/s, to scale (m/s)".to_owned());
+        }
+        if self.ellipse.force() {
+            lines.push(format!(
+                "orange: force ellipse, ‖τ‖ ≤ 1 N·m, scale ×{}",
+                format_number(f64::from(self.force_scale), 2)
+            ));
+        }
+        if self.manipulability.is_singular() {
+            lines.push("red: direction the tip cannot move".to_owned());
+        }
+        lines.join("\n")
     }
 }
 
@@ -969,8 +1016,9 @@ impl Lesson for ManipulabilityPlanar {
         if self.ellipse != defaults.ellipse {
             out.push(("ellipse".to_owned(), self.ellipse.slug().to_owned()));
         }
-        if self.force_scale != defaults.force_scale {
-            out.push(("fscale".to_owned(), format_number(self.force_scale, 4)));
+        let force_scale = format_number(self.force_scale, 4);
+        if force_scale != format_number(defaults.force_scale, 4) {
+            out.push(("fscale".to_owned(), force_scale));
         }
         if self.sweep_joint != defaults.sweep_joint {
             out.push(("sweep".to_owned(), (self.sweep_joint + 1).to_string()));
@@ -1060,10 +1108,7 @@ impl Lesson for ManipulabilityPlanar {
             let extent = f64::from(Camera2d::EXTENT_RANGE.0)..=f64::from(Camera2d::EXTENT_RANGE.1);
             match parse_list(v, 3, -1e4..=1e4) {
                 Ok(c) if extent.contains(&c[2]) => {
-                    self.camera = Some(Camera2d::new(
-                        Vec2::new(c[0] as f32, c[1] as f32),
-                        c[2] as f32,
-                    ));
+                    self.camera = Some(Camera2d::new(convert::vec2(c[0], c[1]), convert::f(c[2])));
                 }
                 Ok(_) => issues.push(ParamIssue::new(
                     "view",
@@ -1082,6 +1127,7 @@ impl Lesson for ManipulabilityPlanar {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
 
