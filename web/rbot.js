@@ -13,16 +13,24 @@ const pkgUrl = new URL("../pkg/rbot_app.js", import.meta.url);
 const wasmUrl = new URL("../pkg/rbot_app_bg.wasm", import.meta.url);
 let modulePromise = null;
 
-/** Loads and initialises the wasm module (once). */
+/** Loads and initialises the wasm module (once; a failed load is retried on the next call). */
 export function loadModule() {
   if (!modulePromise) {
-    modulePromise = import(pkgUrl.href).then(async (m) => {
-      await m.default({ module_or_path: wasmUrl });
-      return m;
-    });
+    modulePromise = import(pkgUrl.href)
+      .then(async (m) => {
+        await m.default({ module_or_path: wasmUrl });
+        return m;
+      })
+      .catch((e) => {
+        modulePromise = null;
+        throw e;
+      });
   }
   return modulePromise;
 }
+
+/** The full app's page, where a widget's "Copy link" points. */
+export const appUrl = new URL("../index.html", import.meta.url).href;
 
 /** Shows an error box inside `host` (or over the page), with `message`. */
 export function showError(host, message) {
@@ -36,13 +44,15 @@ export function showError(host, message) {
 
 /**
  * Starts rbot on `canvas`. `query` is a URL query ("?lesson=…&…" or without "?"); `embed` shows a
- * single widget without the index; `updateUrl` keeps the page's address bar in sync with the view.
- * Resolves to the WebHandle (with `currentQuery()`, `destroy()`, `hasPanicked()` …).
+ * single widget without the index; `updateUrl` keeps the page's address bar in sync with the view;
+ * `baseUrl` is where "Copy link" points (default: this page).
+ * Resolves to the WebHandle (with `current_query()`, `destroy()`, `has_panicked()`,
+ * `panic_message()` …).
  */
-export async function startApp(canvas, { query = location.search, embed = false, updateUrl = !embed } = {}) {
+export async function startApp(canvas, { query = location.search, embed = false, updateUrl = !embed, baseUrl } = {}) {
   const m = await loadModule();
   const handle = new m.WebHandle();
-  await handle.start(canvas, query, embed, updateUrl);
+  await handle.start(canvas, query, embed, updateUrl, baseUrl ?? undefined);
   canvas.dataset.rbotStarted = "1";
   return handle;
 }
@@ -76,8 +86,11 @@ export async function mount(target, { lesson, state = "", width, height } = {}) 
   }
   const extra = stateToQuery(state);
   const query = `lesson=${encodeURIComponent(lesson)}&embed=1${extra ? `&${extra}` : ""}`;
+  // Mounting again replaces the widget instead of stacking a second app on the same canvas.
+  host.rbotHandle?.destroy();
+  host.rbotHandle = undefined;
   try {
-    const handle = await startApp(canvas, { query, embed: true, updateUrl: false });
+    const handle = await startApp(canvas, { query, embed: true, updateUrl: false, baseUrl: appUrl });
     host.rbotHandle = handle;
     return handle;
   } catch (e) {

@@ -11,6 +11,9 @@ let server;
 let browser;
 let base;
 
+/** The header's "☰" button that opens the lesson index (only in the full app). */
+const isIndexToggle = (w) => (w.label ?? w.value) === "☰";
+
 before(async () => {
   server = await startServer(SITE_DIR);
   base = `http://127.0.0.1:${server.port}`;
@@ -27,8 +30,14 @@ test("index.html draws the app with no console errors", async () => {
   await waitForApp(page);
   const png = await waitForDrawn(page.locator("#rbot-canvas"));
   await saveArtifact("index.png", png);
-  const backend = await page.evaluate(() => window.rbotHandle.current_query());
-  assert.equal(backend, "", "the index page has no lesson query");
+  const query = await page.evaluate(() => window.rbotHandle.current_query());
+  assert.equal(query, "", "the index page has no lesson query");
+  const widgets = await (await inspect(page))();
+  assert.equal(widgets.filter(isIndexToggle).length, 1, "the full app has the index toggle");
+  assert.ok(
+    widgets.some((w) => (w.label ?? w.value) === "Chapter 4 · Manipulator kinematics"),
+    "the index lists chapter 4",
+  );
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -54,19 +63,22 @@ test("a lesson opens by URL and dragging a joint slider changes the picture and 
   await page.mouse.move(box.x + slider.x + slider.w * 0.15, y, { steps: 12 });
   await page.mouse.up();
 
-  let after;
+  // Wait until the view has settled: two reads in a row agree and the address bar has caught up.
   let changed;
-  for (let i = 0; i < 40; i++) {
+  let moved;
+  let previous;
+  for (let i = 0; i < 60; i++) {
     changed = await widgets();
-    const s = findWidget(changed, "Slider", "θ2");
-    if (s.numeric !== 90) break;
+    moved = findWidget(changed, "Slider", "θ2").numeric;
+    const q = new URL(page.url()).searchParams.get("q")?.split(",").map(Number);
+    if (moved !== 90 && moved === previous && q && Math.abs(q[1] - moved) < 1e-3) break;
+    previous = moved;
     await new Promise((ok) => setTimeout(ok, 100));
   }
-  const moved = findWidget(changed, "Slider", "θ2").numeric;
-  assert.ok(moved < 0, `dragging left lowered θ2 (now ${moved}°)`);
+  assert.ok(moved < -90, `dragging left lowered θ2 well below 0° (now ${moved}°)`);
   const wAfter = findWidget(changed, "Label", "w = √det(J Jᵀ)").value;
   assert.notEqual(wAfter, wBefore, "the shown manipulability changed");
-  after = await canvas.screenshot();
+  const after = await canvas.screenshot();
   await saveArtifact("lesson-after.png", after);
   const diff = pixelDiff(before, after);
   assert.ok(diff > 2000, `the picture changed (${diff} pixels differ)`);
@@ -87,6 +99,7 @@ test("the address bar reproduces the view", async () => {
   const query = await page.evaluate(() => window.rbotHandle.current_query());
   assert.equal(query, "lesson=manipulability_planar&robot=2r&l=1.5,0.5&q=-30,120&ellipse=both");
   assert.equal(new URL(page.url()).search, `?${query}`);
+  assert.equal(await page.evaluate(() => window.rbotHandle.share_link()), link);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -118,7 +131,18 @@ test("widgets mount in a course page from data attributes", async () => {
   const first = await page.evaluate(() => document.getElementById("stretched").rbotHandle.current_query());
   assert.match(first, /q=90,0,0/);
   assert.match(first, /ellipse=both/);
+  const link = await page.evaluate(() => document.getElementById("stretched").rbotHandle.share_link());
+  assert.equal(link, `${base}/index.html?${first}`, "a widget's link opens the rbot app, not the course page");
   assert.equal(new URL(page.url()).search, "", "widgets leave the host page's address alone");
+  // Mounting again replaces each widget rather than stacking a second app on its canvas.
+  await page.evaluate(async () => {
+    const { mountAll } = await import("./rbot.js");
+    await mountAll();
+  });
+  for (const id of ["stretched", "right-angle"]) {
+    assert.equal(await page.locator(`#${id} canvas`).count(), 1, `${id} has one canvas`);
+    await waitForDrawn(page.locator(`#${id}`));
+  }
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -133,7 +157,12 @@ test("a widget runs alone in an iframe page", async () => {
   const widgets = await inspect(page);
   const all = await widgets();
   assert.equal(findWidget(all, "Slider", "θ2").numeric, 90);
-  assert.equal(all.filter((w) => w.label === "Chapter 4 · Manipulator kinematics").length, 0, "no index in embed mode");
+  assert.equal(all.filter(isIndexToggle).length, 0, "no index toggle in embed mode");
+  assert.equal(
+    all.filter((w) => (w.label ?? w.value) === "Chapter 4 · Manipulator kinematics").length,
+    0,
+    "no index or breadcrumb in embed mode",
+  );
   assert.deepEqual(problems, []);
   await context.close();
 });

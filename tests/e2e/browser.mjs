@@ -2,11 +2,12 @@
 // canvas back as pixels, and finding egui widgets through the app's AccessKit inspection.
 import { mkdir, writeFile } from "node:fs/promises";
 import { join } from "node:path";
+import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 
-export const SITE_DIR = process.env.SITE_DIR ?? new URL("../../target/site", import.meta.url).pathname;
-export const ARTIFACTS_DIR = process.env.ARTIFACTS_DIR ?? new URL("../../target/e2e-artifacts", import.meta.url).pathname;
+export const SITE_DIR = process.env.SITE_DIR ?? fileURLToPath(new URL("../../target/site", import.meta.url));
+export const ARTIFACTS_DIR = process.env.ARTIFACTS_DIR ?? fileURLToPath(new URL("../../target/e2e-artifacts", import.meta.url));
 const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
 
 export function launch() {

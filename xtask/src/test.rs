@@ -1,12 +1,13 @@
 //! `cargo xtask test`: every check and test, then a summary. The README's test command.
 //!
-//! Steps (a failed step does not stop the others unless they depend on it):
-//! 1. set-up (tools, Debian packages, npm packages),
-//! 2. `cargo fmt --check`, the layering check, clippy with `-D warnings` (native and wasm), rustdoc
-//!    with `-D warnings`,
+//! Steps, in order (a failed step does not stop the others unless they depend on it):
+//! 1. set-up (tools, Debian packages, npm packages) — nothing else runs if it fails,
+//! 2. `cargo fmt --check`, the layering check, clippy with `-D warnings` (native, then wasm),
 //! 3. native tests: unit, property, doc and `egui_kittest` snapshot tests (wgpu on lavapipe),
-//! 4. `wasm-pack test --headless --chrome` of rbot_core in Debian's Chromium (fails if no test ran),
-//! 5. the release web build, then the browser end-to-end tests (playwright-core + Chromium).
+//! 4. rustdoc with `-D warnings`,
+//! 5. `wasm-pack test --headless --chrome` of rbot_core in Debian's Chromium (fails if the browser
+//!    ran no tests),
+//! 6. the release web build, then the browser end-to-end tests (playwright-core + Chromium).
 
 use std::os::unix::fs::PermissionsExt as _;
 use std::process::Command;
@@ -193,7 +194,7 @@ fn xdg_runtime_dir() -> std::path::PathBuf {
 
 fn native_tests() -> Result<String, String> {
     let mut c = cargo();
-    c.args(["test", "--workspace"])
+    c.args(["test", "--workspace", "--no-fail-fast"])
         .env("XDG_RUNTIME_DIR", xdg_runtime_dir())
         .env_remove("UPDATE_SNAPSHOTS");
     let (ok, out) = run_captured(c)?;
@@ -238,7 +239,8 @@ fn browser_unit_tests() -> Result<String, String> {
     .env("WASM_BINDGEN_TEST_TIMEOUT", "180");
     let (ok, out) = run_captured(c)?;
     let passed = count_passed(&out);
-    if out.contains("skipping") {
+    // wasm-bindgen-test-runner's message for tests not configured to run in a browser.
+    if out.lines().any(|l| l.trim_start().starts_with("skipping")) {
         return Err(
             "a browser test binary was skipped instead of run (missing run_in_browser?)".to_owned(),
         );

@@ -156,11 +156,13 @@ pub fn ensure_debian_packages() -> Result<(), String> {
     println!("setup: installing Debian packages {}", missing.join(" "));
     let is_root = output("id", &["-u"]).is_some_and(|s| s.trim() == "0");
     let apt = |args: &[&str]| {
-        let mut c = if is_root { cmd("apt-get") } else { cmd("sudo") };
+        // sudo resets the environment, so the variable goes on the command line.
+        let mut c = if is_root { cmd("env") } else { cmd("sudo") };
         if !is_root {
-            c.args(["-n", "apt-get"]);
+            c.args(["-n", "env"]);
         }
-        c.args(args).env("DEBIAN_FRONTEND", "noninteractive");
+        c.args(["DEBIAN_FRONTEND=noninteractive", "apt-get"])
+            .args(args);
         c
     };
     exec(apt(&["update", "-q"]))?;
@@ -169,8 +171,34 @@ pub fn ensure_debian_packages() -> Result<(), String> {
     exec(apt(&install))
 }
 
+/// The oldest Node.js the browser tests run on (`node --test --test-concurrency`, playwright-core).
+pub const MIN_NODE: (u32, u32) = (20, 10);
+
+/// Fails with a clear message unless `node` is at least [`MIN_NODE`].
+fn check_node_version() -> Result<(), String> {
+    let version = output("node", &["--version"])
+        .ok_or("node is not installed (Node.js ≥ 20.10 is needed)")?;
+    let mut parts = version
+        .trim()
+        .trim_start_matches('v')
+        .split('.')
+        .map(|p| p.parse::<u32>().unwrap_or(0));
+    let found = (parts.next().unwrap_or(0), parts.next().unwrap_or(0));
+    if found >= MIN_NODE {
+        Ok(())
+    } else {
+        Err(format!(
+            "Node.js {} is too old: the browser tests need ≥ {}.{} (node --test --test-concurrency, playwright-core)",
+            version.trim(),
+            MIN_NODE.0,
+            MIN_NODE.1
+        ))
+    }
+}
+
 /// `npm ci` in `tests/e2e` when `node_modules` is missing or older than the lock file.
 pub fn ensure_npm_packages() -> Result<(), String> {
+    check_node_version()?;
     let dir = util::root().join("tests/e2e");
     let lock = dir.join("package-lock.json");
     let marker = dir.join("node_modules/.package-lock.json");
@@ -178,8 +206,15 @@ pub fn ensure_npm_packages() -> Result<(), String> {
         return Ok(());
     }
     let mut c = cmd("npm");
-    c.args(["ci", "--no-audit", "--no-fund", "--loglevel=error"])
-        .current_dir(&dir);
+    // --ignore-scripts: no install script may run (and download) anything.
+    c.args([
+        "ci",
+        "--ignore-scripts",
+        "--no-audit",
+        "--no-fund",
+        "--loglevel=error",
+    ])
+    .current_dir(&dir);
     exec(c)
 }
 

@@ -46,6 +46,22 @@ pub fn wasm_path(site: &std::path::Path) -> PathBuf {
     site.join("pkg/rbot_app_bg.wasm")
 }
 
+/// Empties `out` for a new build, refusing to delete a folder that is not an earlier site (so that
+/// `--out .` or a typo cannot remove anything else).
+fn clean_output_dir(out: &std::path::Path) -> Result<(), String> {
+    let Ok(mut entries) = std::fs::read_dir(out) else {
+        return Ok(()); // Does not exist yet.
+    };
+    let empty = entries.next().is_none();
+    if !empty && !out.join("pkg/rbot_app.js").is_file() {
+        return Err(format!(
+            "{} is not empty and is not an rbot site (no pkg/rbot_app.js); refusing to delete it",
+            out.display()
+        ));
+    }
+    std::fs::remove_dir_all(out).map_err(|e| format!("clean {}: {e}", out.display()))
+}
+
 /// Builds the site into `out`.
 pub fn build(profile: Profile, out: &std::path::Path) -> Result<(), String> {
     let mut c = cargo();
@@ -73,9 +89,7 @@ pub fn build(profile: Profile, out: &std::path::Path) -> Result<(), String> {
         .join(dir)
         .join("rbot_app.wasm");
 
-    if out.exists() {
-        std::fs::remove_dir_all(out).map_err(|e| format!("clean {}: {e}", out.display()))?;
-    }
+    clean_output_dir(out)?;
     let pkg = out.join("pkg");
     let mut c = cmd("wasm-bindgen");
     c.arg(&wasm)

@@ -9,7 +9,8 @@
 //! starts it on a canvas) and in `egui_kittest` tests.
 //!
 //! App-level URL parameters: `lesson=<id>` (which lesson; none shows the index), `embed=1` (a single
-//! widget without the index, for course pages), `backend=webgl|webgpu` (web only; read before start).
+//! widget without the index, for course pages), `backend=webgl|webgpu` (the web renderer, WebGL2 by
+//! default; read by the web handle before start, validated and kept in links here).
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -23,6 +24,9 @@ use rbot_lessons::{Chapter, Lesson, ParamIssue};
 mod inspect;
 #[cfg(target_arch = "wasm32")]
 mod web;
+
+/// Below this width (points) the index is hidden while a lesson is open, unless asked for.
+const NARROW_WIDTH: f32 = 700.0;
 
 /// URL parameters the app itself reads (lessons read the rest).
 pub const APP_KEYS: &[&str] = &["lesson", "embed", "backend"];
@@ -61,6 +65,8 @@ pub struct HostFlags {
     pub panic_next_frame: bool,
     /// Frames drawn so far (the first-frame benchmark waits for 1).
     pub frames: u64,
+    /// Called once, at the end of the first frame's UI pass (just before it is painted).
+    pub on_first_frame: Option<Box<dyn FnOnce()>>,
 }
 
 /// The rbot app: lesson index and current lesson.
@@ -68,12 +74,15 @@ pub struct RbotApp {
     lessons: Vec<Box<dyn Lesson>>,
     current: Option<usize>,
     embed: bool,
+    backend: Option<&'static str>,
     issues: Vec<ParamIssue>,
     unknown_lesson: Option<String>,
     base_url: String,
     last_query: String,
     on_query_change: Option<QueryCallback>,
     show_index: bool,
+    /// On narrow screens the index covers the lesson, so it is closed until asked for.
+    show_index_narrow: bool,
     flags: Rc<RefCell<HostFlags>>,
 }
 
@@ -91,12 +100,14 @@ impl RbotApp {
             lessons: rbot_lessons::all_lessons(),
             current: None,
             embed,
+            backend: None,
             issues: Vec::new(),
             unknown_lesson: None,
             base_url,
             last_query: String::new(),
             on_query_change,
             show_index: true,
+            show_index_narrow: false,
             flags: Rc::default(),
         };
         app.apply_query(&query);
@@ -121,6 +132,19 @@ impl RbotApp {
                 _ => issues.push(ParamIssue::new("embed", v, "must be 0 or 1")),
             }
         }
+        self.backend = match query.get("backend") {
+            None => None,
+            Some("webgl") => Some("webgl"),
+            Some("webgpu") => Some("webgpu"),
+            Some(v) => {
+                issues.push(ParamIssue::new(
+                    "backend",
+                    v,
+                    "must be webgl or webgpu; WebGL2 is used",
+                ));
+                None
+            }
+        };
         self.current = match query.get("lesson") {
             None | Some("") => None,
             Some(id) => {
@@ -158,15 +182,20 @@ impl RbotApp {
     }
 
     /// The query reproducing what is on screen: `lesson=<id>&<lesson state>` (plus `embed=1` in
-    /// embed mode), or empty on the index page.
+    /// embed mode and the `backend` if one was chosen), or empty on the index page.
     pub fn query(&self) -> String {
         let Some(i) = self.current else {
-            return String::new();
+            return self.backend.map_or_else(String::new, |b| {
+                encode(&[("backend".to_owned(), b.to_owned())])
+            });
         };
         let lesson = &self.lessons[i];
         let mut pairs = vec![("lesson".to_owned(), lesson.id().to_owned())];
         if self.embed {
             pairs.push(("embed".to_owned(), "1".to_owned()));
+        }
+        if let Some(backend) = self.backend {
+            pairs.push(("backend".to_owned(), backend.to_owned()));
         }
         pairs.extend(lesson.to_query());
         encode(&pairs)
@@ -188,6 +217,7 @@ impl RbotApp {
     }
 
     fn open(&mut self, index: Option<usize>) {
+        self.show_index_narrow = false;
         if self.current != index {
             self.current = index;
             self.issues.clear();
@@ -195,24 +225,25 @@ impl RbotApp {
         }
     }
 
-    fn link(&self) -> String {
-        let q = self.query();
-        if q.is_empty() {
-            self.base_url.clone()
-        } else {
-            format!("{}?{q}", self.base_url)
-        }
+    /// The link the "Copy link" button copies: [`share_link`] of the base URL and [`Self::query`].
+    pub fn link(&self) -> String {
+        share_link(&self.base_url, &self.query())
     }
 
-    fn header_ui(&mut self, ui: &mut Ui) {
+    fn header_ui(&mut self, ui: &mut Ui, narrow: bool) {
         ui.horizontal(|ui| {
             if !self.embed {
+                let open = if narrow && self.current.is_some() {
+                    &mut self.show_index_narrow
+                } else {
+                    &mut self.show_index
+                };
                 if ui
-                    .selectable_label(self.show_index, "☰")
+                    .selectable_label(*open, "☰")
                     .on_hover_text("Show or hide the lesson index")
                     .clicked()
                 {
-                    self.show_index = !self.show_index;
+                    *open = !*open;
                 }
                 if ui
                     .link(RichText::new("rbot").strong())
@@ -346,6 +377,13 @@ impl RbotApp {
             }
             flags.frames += 1;
         }
+        self.frame_contents(ui);
+        if let Some(hook) = self.flags.borrow_mut().on_first_frame.take() {
+            hook();
+        }
+    }
+
+    fn frame_contents(&mut self, ui: &mut Ui) {
         let dt = f64::from(ui.input(|i| i.stable_dt)).min(0.1);
         if let Some(i) = self.current
             && self.lessons[i].step(dt)
@@ -353,9 +391,14 @@ impl RbotApp {
             ui.ctx().request_repaint();
         }
 
-        egui::Panel::top("rbot_header").show(ui, |ui| self.header_ui(ui));
-        let narrow = ui.available_width() < 700.0;
-        if !self.embed && self.show_index && !(narrow && self.current.is_some()) {
+        let narrow = ui.available_width() < NARROW_WIDTH;
+        egui::Panel::top("rbot_header").show(ui, |ui| self.header_ui(ui, narrow));
+        let show_index = if narrow && self.current.is_some() {
+            self.show_index_narrow
+        } else {
+            self.show_index
+        };
+        if !self.embed && show_index {
             egui::Panel::left("rbot_index")
                 .resizable(true)
                 .default_size(230.0)
@@ -388,6 +431,20 @@ impl RbotApp {
             }
             self.last_query = query;
         }
+    }
+}
+
+/// A link to a view: `base?query`, or just `base` for the index page (empty query).
+///
+/// ```
+/// assert_eq!(rbot_app::share_link("https://x/index.html", "lesson=a"), "https://x/index.html?lesson=a");
+/// assert_eq!(rbot_app::share_link("index.html", ""), "index.html");
+/// ```
+pub fn share_link(base_url: &str, query: &str) -> String {
+    if query.is_empty() {
+        base_url.to_owned()
+    } else {
+        format!("{base_url}?{query}")
     }
 }
 

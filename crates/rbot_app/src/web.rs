@@ -67,6 +67,8 @@ pub struct WebHandle {
     flags: Rc<RefCell<Option<Rc<RefCell<HostFlags>>>>>,
     ctx: Rc<RefCell<Option<egui::Context>>>,
     widgets: Arc<Mutex<String>>,
+    first_frame_ms: Rc<std::cell::Cell<f64>>,
+    base_url: RefCell<String>,
 }
 
 #[wasm_bindgen]
@@ -82,11 +84,15 @@ impl WebHandle {
             flags: Rc::default(),
             ctx: Rc::default(),
             widgets: Arc::default(),
+            first_frame_ms: Rc::new(std::cell::Cell::new(f64::NAN)),
+            base_url: RefCell::new(String::new()),
         }
     }
 
     /// Starts the app on `canvas` with a URL `query` (e.g. `location.search`). `embed` shows a single
-    /// widget; `update_url` keeps the page's address bar in sync with the view (for the full app).
+    /// widget; `update_url` keeps the page's address bar in sync with the view (for the full app);
+    /// `base_url` is the page that "Copy link" points at (default: this page — a course page that
+    /// mounts a widget passes the rbot app's own `index.html`).
     ///
     /// The renderer is WebGL2 unless the query has `backend=webgpu`.
     ///
@@ -98,6 +104,7 @@ impl WebHandle {
         query: String,
         embed: bool,
         update_url: bool,
+        base_url: Option<String>,
     ) -> Result<(), JsValue> {
         let mut web_options = eframe::WebOptions::default();
         let webgpu = rbot_lessons::Query::parse(&query).0.get("backend") == Some("webgpu");
@@ -109,16 +116,18 @@ impl WebHandle {
         };
         web_options.wgpu_options.wgpu_setup = eframe::egui_wgpu::WgpuSetup::CreateNew(setup);
 
-        let base_url = web_sys::window()
-            .and_then(|w| {
-                let l = w.location();
+        let base_url = base_url
+            .or_else(|| {
+                let l = web_sys::window()?.location();
                 Some(format!("{}{}", l.origin().ok()?, l.pathname().ok()?))
             })
             .unwrap_or_else(|| "index.html".to_owned());
+        self.base_url.replace(base_url.clone());
         let query_cell = Rc::clone(&self.query);
         let flags_cell = Rc::clone(&self.flags);
         let ctx_cell = Rc::clone(&self.ctx);
         let widgets = Arc::clone(&self.widgets);
+        let first_frame_cell = Rc::clone(&self.first_frame_ms);
         self.runner
             .start(
                 canvas,
@@ -145,7 +154,14 @@ impl WebHandle {
                     if update_url {
                         replace_url_query(&app.query());
                     }
-                    flags_cell.replace(Some(app.host_flags()));
+                    let flags = app.host_flags();
+                    let first_frame = Rc::clone(&first_frame_cell);
+                    flags.borrow_mut().on_first_frame = Some(Box::new(move || {
+                        if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+                            first_frame.set(p.now());
+                        }
+                    }));
+                    flags_cell.replace(Some(flags));
                     Ok(Box::new(app))
                 }),
             )
@@ -170,6 +186,11 @@ impl WebHandle {
     /// The query (without `?`) that reproduces the current view.
     pub fn current_query(&self) -> String {
         self.query.borrow().clone()
+    }
+
+    /// The link "Copy link" copies: the base URL given to [`Self::start`] and [`Self::current_query`].
+    pub fn share_link(&self) -> String {
+        crate::share_link(&self.base_url.borrow(), &self.query.borrow())
     }
 
     /// Turns on widget inspection (egui's AccessKit output) for tests; see [`Self::widgets`].
@@ -197,6 +218,12 @@ impl WebHandle {
             .borrow()
             .as_ref()
             .map_or(0, |f| u32::try_from(f.borrow().frames).unwrap_or(u32::MAX))
+    }
+
+    /// `performance.now()` (ms since navigation) at the end of the first frame's UI pass, just before
+    /// it is painted; `NaN` until then.
+    pub fn first_frame_ms(&self) -> f64 {
+        self.first_frame_ms.get()
     }
 
     /// Test hook: makes the app panic on its next frame, to check the error overlay end to end.

@@ -63,7 +63,7 @@ pub const ELLIPSOID: Erratum = Erratum {
     location: "(4.5.5), (4.5.6)",
     notes_say: "(4.5.5) ‖dθ/dt‖ ≤ 1 is called the measure; the ellipsoid uses J⁻ᵀJ⁻¹",
     correct: "‖dθ/dt‖ ≤ 1 is the joint-speed bound; the measure is w = √det(J Jᵀ); the ellipsoid is \
-              vᵀ(J Jᵀ)⁻¹v ≤ 1, which also holds for non-square J",
+              vᵀ(J Jᵀ)⁻¹v ≤ 1, which holds for any J of full row rank, square or not",
 };
 
 /// The planar 2R forward kinematics as printed in (4.5.1a): `(l₁ cos θ₁ + l₂, l₁ sin θ₁ + l₂ sin(θ₁ + θ₂))`.
@@ -157,35 +157,49 @@ pub fn check_jacobian_2r(
     }
 }
 
+/// Condition number above which [`check_ellipsoid`] declines to check: `(J Jᵀ)⁻¹` is then dominated by
+/// rounding and its comparison would measure the floating point, not the formula.
+pub const ELLIPSOID_CHECK_MAX_CONDITION: f64 = 1e8;
+
 /// Checks [`ELLIPSOID`] for a planar arm of any number of links (a `2 × n` Jacobian, not invertible
 /// for `n ≠ 2`).
 ///
-/// The reference is the image of the unit joint-speed sphere: for `samples` unit vectors `θ̇` in the
-/// row space of `J` (where the image reaches the boundary), `v = J θ̇` must satisfy
-/// `vᵀ (J Jᵀ)⁻¹ v = 1`. The corrected deviation is the largest `|vᵀ (J Jᵀ)⁻¹ v − 1|`. The notes' form
-/// needs `J⁻¹`, which does not exist unless `J` is square and regular: its deviation is then `∞`,
-/// and for a square `J` it is computed the same way as the corrected one. (The notes' (4.5.5) quantity
+/// The reference is the image of the unit joint-speed sphere: its boundary is reached by unit `θ̇`
+/// in the row space of `J`, and every `v = J θ̇` there must satisfy `vᵀ (J Jᵀ)⁻¹ v = 1`. The quadratic
+/// form is evaluated from the SVD as `Σᵢ (uᵢᵀ v)² / σᵢ²` (no explicit inverse), so the corrected
+/// deviation — the largest `|vᵀ (J Jᵀ)⁻¹ v − 1|` over `samples` boundary points — is rounding-sized
+/// whenever the correction holds. The notes' form needs `J⁻¹`: for a non-square `J` it does not exist
+/// and its deviation is `∞`; for a square, regular `J` it coincides with the corrected form
+/// (`J⁻ᵀ J⁻¹ = (J Jᵀ)⁻¹`), which is why the erratum is about generality. (The notes' (4.5.5) quantity
 /// `‖θ̇‖` is 1 for every sample, whatever the pose — a bound, not a measure; compare
-/// [`crate::manipulability::yoshikawa`].) Returns `None` at a singular pose, where `J Jᵀ` is not invertible either.
+/// [`crate::manipulability::yoshikawa`].)
+///
+/// Returns `None` at or near a singular pose (condition number above
+/// [`ELLIPSOID_CHECK_MAX_CONDITION`]), where `J Jᵀ` has no (trustworthy) inverse.
 pub fn check_ellipsoid(lengths: &[f64], q: &[f64], samples: usize) -> Option<ErratumCheck> {
     let j = planar_jacobian(lengths, q);
     let m = analyze(&j).ok()?;
-    if m.is_singular() {
+    if m.is_singular() || m.condition_number > ELLIPSOID_CHECK_MAX_CONDITION {
         return None;
     }
-    let jjt_inv = (&j * j.transpose()).try_inverse()?;
-    let svd = j.clone().svd(false, true);
-    let v_t = svd.v_t?;
+    let v_t = j.clone().svd(false, true).v_t?;
     // The first two rows of Vᵀ span the row space of J.
     let (r1, r2) = (v_t.row(0).transpose(), v_t.row(1).transpose());
-    let quadratic = |a: &DMatrix<f64>, v: &DVector<f64>| (v.transpose() * a * v)[(0, 0)];
-    let samples = samples.max(4);
-    let mut corrected: f64 = 0.0;
-    let notes_form = if j.is_square() {
+    let quadratic_form = |v: &DVector<f64>| {
+        (0..m.task_dim())
+            .map(|i| {
+                let along = m.axes.column(i).dot(v);
+                along * along / (m.singular_values[i] * m.singular_values[i])
+            })
+            .sum::<f64>()
+    };
+    let notes_form: Option<DMatrix<f64>> = if j.is_square() {
         j.clone().try_inverse().map(|ji| ji.transpose() * ji)
     } else {
         None
     };
+    let samples = samples.max(4);
+    let mut corrected: f64 = 0.0;
     let mut notes: f64 = if notes_form.is_some() {
         0.0
     } else {
@@ -193,11 +207,10 @@ pub fn check_ellipsoid(lengths: &[f64], q: &[f64], samples: usize) -> Option<Err
     };
     for k in 0..samples {
         let t = std::f64::consts::TAU * (k as f64) / (samples as f64);
-        let theta_dot = &r1 * t.cos() + &r2 * t.sin();
-        let v = &j * theta_dot;
-        corrected = corrected.max((quadratic(&jjt_inv, &v) - 1.0).abs());
+        let v = &j * (&r1 * t.cos() + &r2 * t.sin());
+        corrected = corrected.max((quadratic_form(&v) - 1.0).abs());
         if let Some(a) = &notes_form {
-            notes = notes.max((quadratic(a, &v) - 1.0).abs());
+            notes = notes.max(((v.transpose() * a * &v)[(0, 0)] - 1.0).abs());
         }
     }
     Some(ErratumCheck {
@@ -246,7 +259,11 @@ mod tests {
             c.corrected_deviation < 1e-10 && c.notes_deviation < 1e-10,
             "{c:?}"
         );
-        // Singular: J Jᵀ has no inverse.
+        // Singular, and so close to singular that the inverse is rounding noise: no check.
         assert!(check_ellipsoid(&[1.0, 1.0], &[0.2, 0.0], 8).is_none());
+        assert!(check_ellipsoid(&[1.0, 1.0, 1.0], &[0.0, 1e-9, 0.0], 8).is_none());
+        // Near, but checkable: still exact.
+        let c = check_ellipsoid(&[1.0, 1.0, 1.0], &[0.0, 1e-3, 0.0], 64).unwrap();
+        assert!(c.corrected_deviation < 1e-6, "{c:?}");
     }
 }

@@ -120,16 +120,14 @@ impl PlanarArm {
         self.lengths.len()
     }
 
-    /// Outer radius of the workspace, `Σ lᵢ` (the arm fully stretched).
+    /// Outer radius of the workspace, `Σ lᵢ` (the arm fully stretched); see [`workspace_radii`].
     pub fn reach(&self) -> f64 {
-        self.lengths.iter().sum()
+        workspace_radii(&self.lengths).1
     }
 
-    /// Inner radius of the workspace, `max(0, 2·max lᵢ − Σ lᵢ)`: the closest the tip can come to the
-    /// base (the longest link folded back by all the others).
+    /// Inner radius of the workspace, `max(0, 2·max lᵢ − Σ lᵢ)`; see [`workspace_radii`].
     pub fn inner_reach(&self) -> f64 {
-        let longest = self.lengths.iter().copied().fold(0.0, f64::max);
-        (2.0 * longest - self.reach()).max(0.0)
+        workspace_radii(&self.lengths).0
     }
 
     /// Checks that `q` has one finite angle per joint.
@@ -178,6 +176,21 @@ impl PlanarArm {
         self.check_configuration(q)?;
         Ok(planar_joint_positions(&self.lengths, q))
     }
+}
+
+/// The workspace of a planar arm is an annulus: returns `(inner, outer)` radii with
+/// `outer = Σ lᵢ` (fully stretched) and `inner = max(0, 2·max lᵢ − Σ lᵢ)` (the longest link folded back
+/// by all the others; 0 when the others are long enough to bring the tip onto the base).
+///
+/// ```
+/// use rbot_core::kinematics::workspace_radii;
+/// assert_eq!(workspace_radii(&[3.0, 1.0, 0.5]), (1.5, 4.5));
+/// assert_eq!(workspace_radii(&[1.0, 1.0]), (0.0, 2.0));
+/// ```
+pub fn workspace_radii(lengths: &[f64]) -> (f64, f64) {
+    let outer: f64 = lengths.iter().sum();
+    let longest = lengths.iter().copied().fold(0.0, f64::max);
+    ((2.0 * longest - outer).max(0.0), outer)
 }
 
 /// Absolute link angles `φᵢ = θ₁ + … + θᵢ`.

@@ -5,8 +5,9 @@
 //! `σ₁ ≥ σ₂ ≥ … ≥ σ_m ≥ 0` and the columns `uᵢ` of `U` as principal directions in task space:
 //!
 //! - **Velocity ellipsoid**: the tip velocities `v = J θ̇` reachable with `‖θ̇‖ ≤ 1` fill
-//!   `{v : vᵀ (J Jᵀ)⁻¹ v ≤ 1}`, with semi-axes `σᵢ` along `uᵢ`. This form holds for non-square `J`
-//!   (the notes' `J⁻ᵀ J⁻¹` only exists for square, invertible `J`; see [`crate::errata`]).
+//!   `{v : vᵀ (J Jᵀ)⁻¹ v ≤ 1}`, with semi-axes `σᵢ` along `uᵢ`. This form holds for any `J` of full
+//!   row rank, square or not (the notes' `J⁻ᵀ J⁻¹` only exists for square, invertible `J`; see
+//!   [`crate::errata`]).
 //! - **Force ellipsoid**: the tip forces `f` that need joint torques `‖τ‖ = ‖Jᵀ f‖ ≤ 1` fill
 //!   `{f : fᵀ (J Jᵀ) f ≤ 1}`, with semi-axes `1/σᵢ` along the same `uᵢ` — long where the velocity
 //!   ellipsoid is short, and infinite along a singular direction.
@@ -23,7 +24,7 @@
 
 use nalgebra::{DMatrix, DVector, SVD, Vector2};
 
-use crate::kinematics::{planar_jacobian, planar_joint_positions};
+use crate::kinematics::{planar_fk, planar_jacobian, planar_joint_positions, workspace_radii};
 
 /// Relative tolerance for the numerical rank: `σᵢ ≤ RANK_RTOL · σ₁` counts as zero.
 pub const RANK_RTOL: f64 = 1e-12;
@@ -122,7 +123,8 @@ pub struct Ellipse2 {
 }
 
 impl Ellipse2 {
-    /// Angle of the major axis from the `x` axis, `atan2(ê₁y, ê₁x)`, in (−π, π].
+    /// Angle of the major axis from the `x` axis, `atan2(ê₁y, ê₁x)`, in [−π, π] (the axis is a line,
+    /// so `a` and `a ± π` describe the same ellipse).
     pub fn angle(&self) -> f64 {
         self.major_axis.y.atan2(self.major_axis.x)
     }
@@ -345,29 +347,117 @@ pub fn planar_sweep(lengths: &[f64], q: &[f64], joint: usize, samples: usize) ->
         .collect()
 }
 
+/// Where along a sweep of one joint Yoshikawa's measure is largest: the angle `θ*` (radians) within
+/// `range` (radians) and `w(θ*)`, the other joints held at `q`.
+///
+/// A grid of 1801 samples locates the best bracket; golden-section search then refines it. At a smooth
+/// maximum `w` is flat to second order, so the angle is only determined to about `√ε ≈ 1e-8` rad
+/// (the value `w(θ*)` to full precision). If several angles reach the same maximum, the first on the
+/// grid is returned.
+///
+/// # Panics
+/// If `lengths` and `q` differ in length, `joint >= q.len()`, or `range` is empty or not finite.
+///
+/// ```
+/// use rbot_core::manipulability::planar_best_angle;
+/// // 2R: w = l₁ l₂ |sin θ₂| is largest at θ₂ = 90°.
+/// let (theta, w) = planar_best_angle(&[1.0, 0.5], &[0.0, 0.0], 1, 0.0..=std::f64::consts::PI);
+/// assert!((theta.to_degrees() - 90.0).abs() < 1e-4 && (w - 0.5).abs() < 1e-12);
+/// ```
+pub fn planar_best_angle(
+    lengths: &[f64],
+    q: &[f64],
+    joint: usize,
+    range: std::ops::RangeInclusive<f64>,
+) -> (f64, f64) {
+    const SAMPLES: usize = 1801;
+    assert_eq!(lengths.len(), q.len(), "one joint angle per link");
+    assert!(joint < q.len(), "joint {joint} out of range");
+    let (lo, hi) = (*range.start(), *range.end());
+    assert!(
+        lo.is_finite() && hi.is_finite() && lo <= hi,
+        "a finite, non-empty range"
+    );
+    let mut q = q.to_vec();
+    let mut w = |theta: f64| {
+        q[joint] = theta;
+        yoshikawa(&planar_jacobian(lengths, &q))
+    };
+    let step = (hi - lo) / ((SAMPLES - 1) as f64);
+    let (mut best_k, mut best_w) = (0, f64::NEG_INFINITY);
+    for k in 0..SAMPLES {
+        let value = w(lo + step * (k as f64));
+        if value > best_w {
+            (best_k, best_w) = (k, value);
+        }
+    }
+    // Golden-section search on the bracket around the best sample.
+    let (mut a, mut b) = (
+        (lo + step * (best_k as f64 - 1.0)).max(lo),
+        (lo + step * (best_k as f64 + 1.0)).min(hi),
+    );
+    let ratio = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..60 {
+        let c = b - ratio * (b - a);
+        let d = a + ratio * (b - a);
+        if w(c) >= w(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    let theta = 0.5 * (a + b);
+    let refined = w(theta);
+    if refined >= best_w {
+        (theta, refined)
+    } else {
+        (lo + step * (best_k as f64), best_w)
+    }
+}
+
 /// Everything a planar-arm lesson shows at one configuration, computed in one place.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanarReport {
     /// Base, joints and tip: `n + 1` points.
     pub joint_positions: Vec<(f64, f64)>,
+    /// The tip `(x, y, φ)` of [`planar_fk`] (`φ = Σ θᵢ`, not wrapped).
+    pub tip: (f64, f64, f64),
+    /// Distance of the tip from the base, `√(x² + y²)`.
+    pub tip_distance: f64,
+    /// Inner and outer workspace radii, from [`workspace_radii`].
+    pub workspace: (f64, f64),
     /// The `2 × n` tip Jacobian.
     pub jacobian: DMatrix<f64>,
     /// Its analysis.
     pub manipulability: Manipulability,
 }
 
-/// Forward kinematics, Jacobian and manipulability of a planar arm at `q`.
+impl PlanarReport {
+    /// `true` when the tip is on the outer workspace boundary (the arm fully stretched), within
+    /// [`crate::NEAR_ZERO`] relative to the reach.
+    pub fn at_full_reach(&self) -> bool {
+        let outer = self.workspace.1;
+        outer - self.tip_distance <= crate::NEAR_ZERO * outer
+    }
+}
+
+/// Forward kinematics, Jacobian, workspace and manipulability of a planar arm at `q`.
 ///
 /// # Panics
 /// If `lengths` and `q` differ in length.
 ///
 /// # Errors
-/// As [`analyze`] (only for non-finite lengths or angles).
+/// As [`analyze`]: a non-finite length or angle ([`ManipulabilityError::NonFinite`]) or more than
+/// [`MAX_JACOBIAN_DIM`] links ([`ManipulabilityError::TooLarge`]).
 pub fn planar_report(lengths: &[f64], q: &[f64]) -> Result<PlanarReport, ManipulabilityError> {
     let jacobian = planar_jacobian(lengths, q);
     let manipulability = analyze(&jacobian)?;
+    let tip = planar_fk(lengths, q);
     Ok(PlanarReport {
         joint_positions: planar_joint_positions(lengths, q),
+        tip,
+        tip_distance: tip.0.hypot(tip.1),
+        workspace: workspace_radii(lengths),
         jacobian,
         manipulability,
     })

@@ -2,6 +2,9 @@
 
 use egui::{RichText, Ui};
 
+/// Longest answer a student can type (or paste) into an exercise box.
+pub const MAX_ANSWER_CHARS: usize = 40;
+
 /// The verdict on an answer.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Feedback {
@@ -53,6 +56,7 @@ pub fn numeric_exercise_ui(
         ui.horizontal(|ui| {
             let edit = ui.add(
                 egui::TextEdit::singleline(&mut state.input)
+                    .char_limit(MAX_ANSWER_CHARS)
                     .desired_width(90.0)
                     .hint_text("answer"),
             );

@@ -10,9 +10,9 @@
 
 use std::fmt::Write as _;
 
-/// Longest query string read (characters after `?`); a longer one is ignored entirely.
+/// Longest query string read (bytes after `?`); a longer one is ignored entirely.
 pub const MAX_QUERY_LEN: usize = 4096;
-/// Longest single value read; a longer one is ignored.
+/// Longest single value read, in bytes after decoding; a longer one is ignored.
 pub const MAX_VALUE_LEN: usize = 512;
 /// Most parameters read from one query; the rest are ignored.
 pub const MAX_PARAMS: usize = 64;
@@ -90,7 +90,7 @@ impl Query {
                 "(query)",
                 "",
                 format!(
-                    "the query is {} characters long; at most {MAX_QUERY_LEN} are read, so all of it was ignored",
+                    "the query is {} bytes long; at most {MAX_QUERY_LEN} are read, so all of it was ignored",
                     query.len()
                 ),
             ));
@@ -120,7 +120,7 @@ impl Query {
                 issues.push(ParamIssue::new(
                     &key,
                     &value,
-                    format!("the value is longer than {MAX_VALUE_LEN} characters"),
+                    format!("the value is longer than {MAX_VALUE_LEN} bytes"),
                 ));
                 continue;
             }
@@ -201,6 +201,9 @@ fn percent_decode(s: &str) -> Option<String> {
         match bytes[i] {
             b'%' => {
                 let hex = bytes.get(i + 1..i + 3)?;
+                if !hex.iter().all(u8::is_ascii_hexdigit) {
+                    return None;
+                }
                 let hex = std::str::from_utf8(hex).ok()?;
                 out.push(u8::from_str_radix(hex, 16).ok()?);
                 i += 3;
@@ -321,17 +324,18 @@ mod tests {
 
     #[test]
     fn bad_input_becomes_issues_not_panics() {
-        let (q, issues) = Query::parse("a=%ZZ&b=%E2%82&c=1&c=2&=x&&d");
+        let (q, issues) = Query::parse("a=%ZZ&b=%E2%82&c=1&c=2&=x&&d&e=%+F");
         assert_eq!(q.get("c"), Some("1"));
         assert_eq!(q.get("d"), Some(""));
-        assert_eq!(issues.len(), 3, "{issues:?}");
+        assert_eq!(issues.len(), 4, "{issues:?}");
+        assert!(q.get("e").is_none(), "a signed escape is not hex");
         let long = format!("q={}", "9".repeat(MAX_VALUE_LEN + 1));
         let (q, issues) = Query::parse(&long);
         assert!(q.is_empty() && issues.len() == 1);
         let huge = "a=1&".repeat(MAX_QUERY_LEN);
         let (q, issues) = Query::parse(&huge);
         assert!(q.is_empty());
-        assert!(issues[0].reason.contains("characters long"), "{issues:?}");
+        assert!(issues[0].reason.contains("bytes long"), "{issues:?}");
         let many = (0..MAX_PARAMS + 10)
             .map(|i| format!("k{i}=1"))
             .collect::<Vec<_>>()

@@ -184,3 +184,42 @@ fn singular_pose_snapshot() {
     h.get_by_label_contains("Singular configuration");
     h.snapshot("lessons/manipulability_planar_singular");
 }
+
+#[test]
+fn the_errata_panel_checks_the_notes_at_the_current_pose() {
+    let mut h = harness();
+    h.run();
+    let header = "Errata in the notes, §4.5 (checked live)";
+    h.get_by_label(header).scroll_to_me();
+    h.run();
+    h.get_by_label(header).click();
+    h.run();
+    // Default 3R pose: FK and Jacobian errata confirmed, and the 2 × 3 J has no inverse.
+    assert_eq!(
+        h.get_all_by_label_contains("Confirmed at this pose")
+            .count(),
+        2
+    );
+    h.get_by_label_contains("the notes' form does not exist for this non-square J");
+
+    // Stretched out (θ = 0) the notes' FK and Jacobian happen to be right and the ellipsoid is not
+    // checkable: the panel says so instead of "confirming" anything.
+    click(&mut h, "Stretched");
+    assert_eq!(h.state().joint_angles_rad(), &[0.0, 0.0, 0.0]);
+    // Back down to the panel (widgets scrolled out of view are not in the AccessKit tree).
+    h.get_by_label(header).scroll_to_me();
+    h.run();
+    h.get_by_label_contains("Not checked at this pose")
+        .scroll_to_me();
+    h.run();
+    assert!(
+        h.query_by_label_contains("Confirmed at this pose")
+            .is_none()
+    );
+    assert_eq!(
+        h.get_all_by_label_contains("At this pose both forms agree")
+            .count(),
+        2
+    );
+    h.get_by_label_contains("Not checked at this pose");
+}

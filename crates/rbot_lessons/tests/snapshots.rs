@@ -13,6 +13,8 @@ use rbot_test_support::{NARROW, WIDE, harness_builder};
 
 #[test]
 fn every_lesson_matches_its_snapshots() {
+    let lessons = rbot_lessons::all_lessons().len();
+    assert!(lessons > 0, "the registry lists lessons");
     let mut results = SnapshotResults::new();
     let mut count = 0;
     for (size, suffix) in [(WIDE, ""), (NARROW, "_narrow")] {
@@ -26,6 +28,10 @@ fn every_lesson_matches_its_snapshots() {
             count += 1;
         }
     }
-    assert!(count >= 2, "the registry is not empty");
+    assert_eq!(
+        count,
+        2 * lessons,
+        "two layouts of every lesson were compared"
+    );
     results.unwrap();
 }

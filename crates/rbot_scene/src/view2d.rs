@@ -26,8 +26,12 @@ impl Camera2d {
     /// The smallest and largest `half_extent` a user can zoom to.
     pub const EXTENT_RANGE: (f32, f32) = (1e-3, 1e4);
 
-    /// A camera centred on `center` showing `half_extent` to the nearer edge (clamped to
-    /// [`Self::EXTENT_RANGE`]; a non-finite value becomes 1).
+    /// How far from the origin the centre can be panned, per coordinate.
+    pub const CENTER_LIMIT: f32 = 1e6;
+
+    /// A camera centred on `center` showing `half_extent` to the nearer edge. The extent is clamped to
+    /// [`Self::EXTENT_RANGE`] and each centre coordinate to ±[`Self::CENTER_LIMIT`]; non-finite values
+    /// become 1 and 0.
     pub fn new(center: Vec2, half_extent: f32) -> Self {
         let half_extent = if half_extent.is_finite() {
             half_extent.clamp(Self::EXTENT_RANGE.0, Self::EXTENT_RANGE.1)
@@ -35,7 +39,10 @@ impl Camera2d {
             1.0
         };
         let center = if center.is_finite() {
-            center
+            center.clamp(
+                Vec2::splat(-Self::CENTER_LIMIT),
+                Vec2::splat(Self::CENTER_LIMIT),
+            )
         } else {
             Vec2::ZERO
         };
@@ -133,7 +140,10 @@ impl<'a> View2d<'a> {
         {
             let delta = response.drag_delta();
             let s = camera.pixels_per_unit(rect.size());
-            camera.center -= Vec2::new(delta.x / s, -delta.y / s);
+            *camera = Camera2d::new(
+                camera.center - Vec2::new(delta.x / s, -delta.y / s),
+                camera.half_extent,
+            );
         }
         if response.hovered() {
             let zoom = ui.input(egui::InputState::zoom_delta);
@@ -143,7 +153,10 @@ impl<'a> View2d<'a> {
                     let world_before = to_world(camera, rect, pointer);
                     *camera = Camera2d::new(camera.center, camera.half_extent / zoom);
                     let world_after = to_world(camera, rect, pointer);
-                    camera.center += world_before - world_after;
+                    *camera = Camera2d::new(
+                        camera.center + world_before - world_after,
+                        camera.half_extent,
+                    );
                 }
             }
         }
@@ -531,6 +544,11 @@ mod tests {
     fn camera_rejects_bad_values() {
         let cam = Camera2d::new(Vec2::new(f32::NAN, 0.0), f32::INFINITY);
         assert_eq!(cam, Camera2d::new(Vec2::ZERO, 1.0));
+        let far = Camera2d::new(Vec2::new(1e9, -1e9), 1.0);
+        assert_eq!(
+            far.center,
+            Vec2::new(Camera2d::CENTER_LIMIT, -Camera2d::CENTER_LIMIT)
+        );
         assert_eq!(
             Camera2d::new(Vec2::ZERO, 0.0).half_extent,
             Camera2d::EXTENT_RANGE.0

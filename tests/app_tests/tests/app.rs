@@ -47,14 +47,11 @@ fn the_index_lists_every_lesson_under_its_chapter() {
     let (mut h, _) = app("", WIDE);
     h.run();
     for lesson in rbot_lessons::all_lessons() {
-        assert!(
-            h.get_all_by_label(&lesson.chapter().heading()).count() >= 1,
-            "the chapter heading is shown"
-        );
-        assert!(
-            !h.get_all_by_label(lesson.title())
-                .collect::<Vec<_>>()
-                .is_empty(),
+        // In the index panel and on the home page: `get_all_by_label` fails if there is none.
+        assert_eq!(h.get_all_by_label(&lesson.chapter().heading()).count(), 2);
+        assert_eq!(
+            h.get_all_by_label(lesson.title()).count(),
+            2,
             "{} is listed",
             lesson.id()
         );
@@ -161,4 +158,46 @@ fn embed_mode_shows_one_widget_without_the_index() {
     let (mut h, _) = app("lesson=nope&embed=1", NARROW);
     h.run();
     h.get_by_label_contains("There is no widget “nope”. Available widgets: manipulability_planar");
+}
+
+#[test]
+fn the_backend_choice_is_kept_in_links_and_checked() {
+    let (mut h, _) = app("lesson=manipulability_planar&backend=webgpu", WIDE);
+    h.run();
+    assert!(h.state().issues().is_empty(), "{:?}", h.state().issues());
+    assert!(
+        h.state().query().contains("backend=webgpu"),
+        "a reload keeps WebGPU"
+    );
+
+    let (mut h, _) = app("lesson=manipulability_planar&backend=metal", WIDE);
+    h.run();
+    let names: Vec<&str> = h.state().issues().iter().map(|i| i.name.as_str()).collect();
+    assert_eq!(names, ["backend"]);
+    h.get_by_label_contains("`backend=metal` was ignored: must be webgl or webgpu");
+    assert!(!h.state().query().contains("backend"));
+}
+
+#[test]
+fn on_a_narrow_screen_the_index_opens_on_demand() {
+    let (mut h, _) = app("lesson=manipulability_planar", NARROW);
+    h.run();
+    // Only the header names the lesson: the index is closed so the lesson gets the width.
+    assert_eq!(
+        h.get_all_by_label("Manipulability of planar arms").count(),
+        1
+    );
+    h.get_by_label("☰").click();
+    h.run();
+    assert_eq!(
+        h.get_all_by_label("Manipulability of planar arms").count(),
+        2,
+        "the index is open"
+    );
+    h.get_by_label("☰").click();
+    h.run();
+    assert_eq!(
+        h.get_all_by_label("Manipulability of planar arms").count(),
+        1
+    );
 }

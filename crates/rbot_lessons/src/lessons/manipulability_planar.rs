@@ -10,9 +10,9 @@ use std::ops::RangeInclusive;
 use egui::{Align2, RichText, Slider, Stroke, Ui, Vec2 as EVec2};
 use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
 use rbot_core::errata;
-use rbot_core::kinematics::PlanarArm;
+use rbot_core::kinematics::{PlanarArm, workspace_radii};
 use rbot_core::manipulability::{
-    Ellipse2, Manipulability, PlanarReport, planar_report, planar_sweep,
+    Ellipse2, Manipulability, PlanarReport, planar_best_angle, planar_report, planar_sweep,
 };
 use rbot_scene::glam::Vec2;
 use rbot_scene::palette::Palette;
@@ -207,12 +207,15 @@ impl ManipulabilityPlanar {
         &self.arms[self.robot.index()].q_rad
     }
 
-    /// Sets the joint angles of the current arm (radians); wrong lengths or non-finite values are
-    /// ignored.
+    /// Sets the joint angles of the current arm (radians), wrapped to (−π, π] like the sliders; wrong
+    /// lengths or non-finite values are ignored.
     pub fn set_joint_angles_rad(&mut self, q: &[f64]) {
         let arm = &mut self.arms[self.robot.index()];
         if q.len() == arm.q_rad.len() && q.iter().all(|a| a.is_finite()) {
-            arm.q_rad = q.to_vec();
+            arm.q_rad = q
+                .iter()
+                .map(|&a| rbot_core::angles::wrap_to_pi(a))
+                .collect();
         }
     }
 
@@ -230,7 +233,7 @@ impl ManipulabilityPlanar {
     }
 
     fn home_camera(&self) -> Camera2d {
-        let reach: f64 = self.lengths().iter().sum();
+        let (_, reach) = workspace_radii(self.lengths());
         Camera2d::new(Vec2::ZERO, convert::f(1.6 * reach))
     }
 
@@ -363,8 +366,8 @@ impl ManipulabilityPlanar {
 
     fn values_ui(&self, ui: &mut Ui, report: &PlanarReport) {
         let m = &report.manipulability;
-        let tip = report.joint_positions.last().copied().unwrap_or((0.0, 0.0));
-        let phi: f64 = self.joint_angles_rad().iter().sum();
+        let (tip_x, tip_y, phi) = report.tip;
+        let tip = (tip_x, tip_y);
 
         ui.label(RichText::new("Tip").strong());
         egui::Grid::new("mp_tip").num_columns(2).show(ui, |ui| {
@@ -488,7 +491,7 @@ impl ManipulabilityPlanar {
         }
     }
 
-    fn plot_ui(&mut self, ui: &mut Ui, height: f32) {
+    fn plot_ui(&mut self, ui: &mut Ui, report: &PlanarReport, height: f32) {
         let dof = self.robot.dof();
         ui.horizontal(|ui| {
             ui.label("Sweep:");
@@ -505,9 +508,7 @@ impl ManipulabilityPlanar {
             .map(|[theta, w]| [theta.to_degrees(), w])
             .collect();
         let current_deg = q[joint].to_degrees();
-        let current_w = rbot_core::manipulability::yoshikawa(
-            &rbot_core::kinematics::planar_jacobian(&lengths, &q),
-        );
+        let current_w = report.manipulability.yoshikawa;
         let palette = Palette::for_ui(ui);
         let response = Plot::new("mp_sweep_plot")
             .height(height)
@@ -550,14 +551,13 @@ impl ManipulabilityPlanar {
         }
     }
 
-    fn exercises_ui(&mut self, ui: &mut Ui) {
+    fn exercises_ui(&mut self, ui: &mut Ui, report: &PlanarReport) {
         ui.label(RichText::new("Exercises (homework 16)").strong());
         let lengths = self.lengths().to_vec();
-        let q = self.joint_angles_rad().to_vec();
         let [ex1, ex2, ex3] = &mut self.exercises;
         exercise_largest_ellipse(ui, ex1, &lengths);
         exercise_stretched_measure(ui, ex2, &lengths);
-        exercise_folded_pose(ui, ex3, &lengths, &q);
+        exercise_folded_pose(ui, ex3, report);
     }
 
     fn errata_ui(&self, ui: &mut Ui) {
@@ -568,8 +568,8 @@ impl ManipulabilityPlanar {
                 let q = self.joint_angles_rad();
                 ui.label(
                     RichText::new(
-                        "The first two checks use links 1 and 2 of the current arm; deviations are \
-                         distances from an independent reference.",
+                        "Checked at the current pose; the first two use links 1 and 2 of the arm. \
+                         Deviations are distances from an independent reference.",
                     )
                     .weak(),
                 );
@@ -584,28 +584,40 @@ impl ManipulabilityPlanar {
                         ui.label(RichText::new(erratum.location).strong());
                         ui.label(format!("Notes: {}", erratum.notes_say));
                         ui.label(format!("Correct: {}", erratum.correct));
-                        match check {
-                            Some(c) => {
-                                ui.label(RichText::new(format!(
-                                    "Check ({}): notes' form off by {}, corrected form off by {}.",
-                                    c.what,
-                                    format::number(c.notes_deviation, 3),
-                                    format::number(c.corrected_deviation, 3)
-                                ))
-                                .weak());
-                            }
-                            None => {
-                                ui.label(
-                                    RichText::new(
-                                        "Not checkable at a singular pose (J Jᵀ has no inverse).",
-                                    )
-                                    .weak(),
-                                );
-                            }
-                        }
+                        ui.label(RichText::new(erratum_verdict(check.as_ref())).weak());
                     });
                 }
             });
+    }
+}
+
+/// Tolerance of the live errata checks: above rounding (≈1e-15) and finite differences (≈1e-9).
+const ERRATA_TOL: f64 = 1e-6;
+
+/// One sentence on what an erratum check found at the current pose.
+fn erratum_verdict(check: Option<&errata::ErratumCheck>) -> String {
+    let Some(c) = check else {
+        return "Not checked at this pose: it is (nearly) singular, so J Jᵀ has no trustworthy inverse."
+            .to_owned();
+    };
+    let numbers = format!(
+        "notes' form off by {}, corrected form off by {}",
+        format::number(c.notes_deviation, 3),
+        format::number(c.corrected_deviation, 3)
+    );
+    if c.corrected_deviation > ERRATA_TOL {
+        format!("Unexpected: the corrected form disagrees with the reference here ({numbers}).")
+    } else if c.notes_deviation.is_infinite() {
+        format!(
+            "Confirmed: the notes' form does not exist for this non-square J; the corrected form holds ({numbers})."
+        )
+    } else if c.confirms(ERRATA_TOL) {
+        format!("Confirmed at this pose: {numbers} ({}).", c.what)
+    } else {
+        format!(
+            "At this pose both forms agree ({numbers}); the notes' form is only right in special \
+             cases (a stretched arm, a square J). Move the joints to see it fail."
+        )
     }
 }
 
@@ -618,7 +630,6 @@ fn measure_at_deg(lengths: &[f64], q_deg: &[f64]) -> f64 {
 /// Homework 16, first part: the θ2 that maximises w with every other joint at 0.
 fn exercise_largest_ellipse(ui: &mut Ui, ex1: &mut ExerciseState, lengths: &[f64]) {
     let dof = lengths.len();
-    let w_at = |q_deg: &[f64]| measure_at_deg(lengths, q_deg);
     numeric_exercise_ui(
         ui,
         "1",
@@ -630,21 +641,26 @@ fn exercise_largest_ellipse(ui: &mut Ui, ex1: &mut ExerciseState, lengths: &[f64
             if !(0.0..=180.0).contains(&answer) {
                 return Feedback::Incorrect("Give an angle between 0° and 180°.".to_owned());
             }
-            let pose = |t2: f64| {
+            let pose = |t2_deg: f64| {
                 let mut p = vec![0.0; dof];
-                p[1] = t2;
+                p[1] = t2_deg;
                 p
             };
-            let best = (0..=1800)
-                .map(|k| w_at(&pose(f64::from(k) * 0.1)))
-                .fold(0.0, f64::max);
-            let w = w_at(&pose(answer));
-            if best > 0.0 && w >= best * (1.0 - 1e-3) {
+            let (best_rad, best) =
+                planar_best_angle(lengths, &vec![0.0; dof], 1, 0.0..=std::f64::consts::PI);
+            let best_deg = best_rad.to_degrees();
+            // Accept anything at least as good as 1° either side of the optimum.
+            let good_enough = measure_at_deg(lengths, &pose((best_deg - 1.0).max(0.0)))
+                .min(measure_at_deg(lengths, &pose((best_deg + 1.0).min(180.0))));
+            let w = measure_at_deg(lengths, &pose(answer));
+            if best > 0.0 && w >= good_enough {
                 Feedback::Correct(format!(
-                    "w({}) = {}, the largest on this sweep. The ellipse is largest when the links \
-                     are closest to perpendicular, and shrinks to a segment at 0° and 180°.",
+                    "w({}) = {}; the maximum is w = {} at θ2 = {}. The ellipse is largest when the \
+                     links are closest to perpendicular, and shrinks to a segment at 0° and 180°.",
                     format::degrees(answer.to_radians()),
-                    format::number(w, 4)
+                    format::number(w, 4),
+                    format::number(best, 4),
+                    format::degrees(best_rad)
                 ))
             } else {
                 Feedback::Incorrect(format!(
@@ -660,7 +676,6 @@ fn exercise_largest_ellipse(ui: &mut Ui, ex1: &mut ExerciseState, lengths: &[f64
 /// Homework 16, second part: w with θ1 = 90° and the rest 0 (stretched upwards).
 fn exercise_stretched_measure(ui: &mut Ui, ex2: &mut ExerciseState, lengths: &[f64]) {
     let dof = lengths.len();
-    let w_at = |q_deg: &[f64]| measure_at_deg(lengths, q_deg);
     numeric_exercise_ui(
         ui,
         "2",
@@ -670,7 +685,7 @@ fn exercise_stretched_measure(ui: &mut Ui, ex2: &mut ExerciseState, lengths: &[f
         |answer| {
             let mut pose = vec![0.0; dof];
             pose[0] = 90.0;
-            let w = w_at(&pose);
+            let w = measure_at_deg(lengths, &pose);
             if (answer - w).abs() <= 1e-3 + 1e-2 * w.abs() {
                 Feedback::Correct(
                     "The arm is stretched straight up: every column of J is horizontal, the tip \
@@ -688,7 +703,7 @@ fn exercise_stretched_measure(ui: &mut Ui, ex2: &mut ExerciseState, lengths: &[f
 }
 
 /// Homework 16, third part: a singular pose that is not fully stretched, checked on the sliders.
-fn exercise_folded_pose(ui: &mut Ui, ex3: &mut ExerciseState, lengths: &[f64], q: &[f64]) {
+fn exercise_folded_pose(ui: &mut Ui, ex3: &mut ExerciseState, report: &PlanarReport) {
     state_exercise_ui(
         ui,
         "3",
@@ -696,22 +711,13 @@ fn exercise_folded_pose(ui: &mut Ui, ex3: &mut ExerciseState, lengths: &[f64], q
          180°, one at 0°, or any other fold). Pose the arm with the sliders, then press Check.",
         ex3,
         || {
-            let Ok(arm) = PlanarArm::new(lengths.to_vec()) else {
-                return Feedback::Invalid("The link lengths are not valid.".to_owned());
-            };
-            let Ok((x, y, _)) = arm.fk(q) else {
-                return Feedback::Invalid("The joint angles are not valid.".to_owned());
-            };
-            let w = rbot_core::manipulability::yoshikawa(&rbot_core::kinematics::planar_jacobian(
-                lengths, q,
-            ));
-            let distance = x.hypot(y);
-            if w != 0.0 {
+            let m = &report.manipulability;
+            if !m.is_singular() {
                 Feedback::Incorrect(format!(
                     "w = {} here: this pose is not singular.",
-                    format::number(w, 3)
+                    format::number(m.yoshikawa, 3)
                 ))
-            } else if distance >= arm.reach() - 1e-6 {
+            } else if report.at_full_reach() {
                 Feedback::Incorrect(
                     "Singular, but the arm is fully stretched. Fold a joint back instead."
                         .to_owned(),
@@ -719,8 +725,8 @@ fn exercise_folded_pose(ui: &mut Ui, ex3: &mut ExerciseState, lengths: &[f64], q
             } else {
                 Feedback::Correct(format!(
                     "w = 0 with the tip {} from the base (reach {}): folded links are collinear too.",
-                    format::number(distance, 3),
-                    format::number(arm.reach(), 3)
+                    format::number(report.tip_distance, 3),
+                    format::number(report.workspace.1, 3)
                 ))
             }
         },
@@ -750,7 +756,6 @@ fn axis(e: &Ellipse2) -> (Vec2, Vec2) {
 
 impl<'a> Scene<'a> {
     fn new(lesson: &ManipulabilityPlanar, report: &'a PlanarReport, palette: Palette) -> Self {
-        let lengths = lesson.lengths();
         let points: Vec<Vec2> = report
             .joint_positions
             .iter()
@@ -761,10 +766,8 @@ impl<'a> Scene<'a> {
             manipulability: &report.manipulability,
             tip: points.last().copied().unwrap_or(Vec2::ZERO),
             points,
-            reach: convert::f(lengths.iter().sum()),
-            inner_reach: convert::f(
-                PlanarArm::new(lengths.to_vec()).map_or(0.0, |a| a.inner_reach()),
-            ),
+            reach: convert::f(report.workspace.1),
+            inner_reach: convert::f(report.workspace.0),
             ellipse: lesson.ellipse,
             force_scale: convert::f(lesson.force_scale),
             show_workspace: lesson.show_workspace,
@@ -938,14 +941,16 @@ impl Lesson for ManipulabilityPlanar {
                             ui.separator();
                             let report = self.report();
                             match &report {
-                                Ok(r) => self.values_ui(ui, r),
+                                Ok(r) => {
+                                    self.values_ui(ui, r);
+                                    ui.separator();
+                                    self.exercises_ui(ui, r);
+                                    self.errata_ui(ui);
+                                }
                                 Err(e) => {
                                     notice_ui(ui, Notice::Error, e);
                                 }
                             }
-                            ui.separator();
-                            self.exercises_ui(ui);
-                            self.errata_ui(ui);
                             report
                         })
                         .inner
@@ -957,7 +962,7 @@ impl Lesson for ManipulabilityPlanar {
                 let avail = ui.available_size();
                 let scene = EVec2::new(avail.x, (avail.y - plot_height - 36.0).max(200.0));
                 self.scene_ui(ui, &report, scene);
-                self.plot_ui(ui, plot_height);
+                self.plot_ui(ui, &report, plot_height);
             });
         } else {
             egui::ScrollArea::vertical()
@@ -975,9 +980,9 @@ impl Lesson for ManipulabilityPlanar {
                     let width = ui.available_width();
                     let scene = EVec2::new(width, (0.8 * width).clamp(220.0, 420.0));
                     self.scene_ui(ui, &report, scene);
-                    self.plot_ui(ui, 150.0);
+                    self.plot_ui(ui, &report, 150.0);
                     self.values_ui(ui, &report);
-                    self.exercises_ui(ui);
+                    self.exercises_ui(ui, &report);
                     self.errata_ui(ui);
                 });
         }
@@ -1038,7 +1043,8 @@ impl Lesson for ManipulabilityPlanar {
                         f64::from(c.center.y),
                         f64::from(c.half_extent),
                     ],
-                    4,
+                    // Six decimals write every f32 camera value so that it reads back unchanged.
+                    6,
                 ),
             ));
         }
@@ -1105,15 +1111,16 @@ impl Lesson for ManipulabilityPlanar {
             }
         }
         if let Some(v) = query.get("view") {
-            let extent = f64::from(Camera2d::EXTENT_RANGE.0)..=f64::from(Camera2d::EXTENT_RANGE.1);
-            match parse_list(v, 3, -1e4..=1e4) {
-                Ok(c) if extent.contains(&c[2]) => {
+            // Centre and zoom are clamped to what the camera allows (never rejected for being big),
+            // so that every link the app writes is read back.
+            match parse_list(v, 3, f64::MIN..=f64::MAX) {
+                Ok(c) if c[2] > 0.0 => {
                     self.camera = Some(Camera2d::new(convert::vec2(c[0], c[1]), convert::f(c[2])));
                 }
                 Ok(_) => issues.push(ParamIssue::new(
                     "view",
                     v,
-                    "the zoom (third number) is out of range",
+                    "the half extent (third number) must be positive",
                 )),
                 Err(e) => issues.push(ParamIssue::new(
                     "view",
