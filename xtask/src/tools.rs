@@ -82,7 +82,19 @@ fn tool_version(program: &str) -> Option<String> {
     output(program, &["--version"]).map(|s| s.trim().to_owned())
 }
 
-fn cargo_install(krate: &str, version: &str, locked: bool) -> Result<(), String> {
+/// Installs `krate` at exactly `version` into `target/tools` with `cargo install`, unless `program
+/// --version` already prints `"{program} {version}"`, then checks that it does.
+fn ensure_cargo_tool(
+    program: &str,
+    krate: &str,
+    version: &str,
+    locked: bool,
+) -> Result<(), String> {
+    let want = format!("{program} {version}");
+    if tool_version(program).as_deref() == Some(want.as_str()) {
+        return Ok(());
+    }
+    println!("setup: installing {krate} {version} (a few minutes, once)");
     let mut c = cargo();
     c.args([
         "install",
@@ -96,39 +108,28 @@ fn cargo_install(krate: &str, version: &str, locked: bool) -> Result<(), String>
     if locked {
         c.arg("--locked");
     }
-    exec(c)
+    exec(c)?;
+    match tool_version(program) {
+        Some(v) if v == want => Ok(()),
+        other => Err(format!(
+            "{program} --version gives {other:?} after installing {want}"
+        )),
+    }
 }
 
 fn ensure_wasm_bindgen() -> Result<(), String> {
-    let want = format!("wasm-bindgen {WASM_BINDGEN_VERSION}");
-    if tool_version("wasm-bindgen").as_deref() == Some(want.as_str()) {
-        return Ok(());
-    }
-    println!("setup: installing wasm-bindgen-cli {WASM_BINDGEN_VERSION} (a few minutes, once)");
     // `--locked` fails for this release: a locked dependency is missing from the registry.
-    cargo_install("wasm-bindgen-cli", WASM_BINDGEN_VERSION, false)?;
-    match tool_version("wasm-bindgen") {
-        Some(v) if v == want => Ok(()),
-        other => Err(format!(
-            "wasm-bindgen --version gives {other:?} after installing {want}"
-        )),
-    }
+    ensure_cargo_tool(
+        "wasm-bindgen",
+        "wasm-bindgen-cli",
+        WASM_BINDGEN_VERSION,
+        false,
+    )
 }
 
 /// The pinned wasm-pack (for `wasm-pack test --headless --chrome`).
 pub fn ensure_wasm_pack() -> Result<(), String> {
-    let want = format!("wasm-pack {WASM_PACK_VERSION}");
-    if tool_version("wasm-pack").as_deref() == Some(want.as_str()) {
-        return Ok(());
-    }
-    println!("setup: installing wasm-pack {WASM_PACK_VERSION} (a few minutes, once)");
-    cargo_install("wasm-pack", WASM_PACK_VERSION, true)?;
-    match tool_version("wasm-pack") {
-        Some(v) if v == want => Ok(()),
-        other => Err(format!(
-            "wasm-pack --version gives {other:?} after installing {want}"
-        )),
-    }
+    ensure_cargo_tool("wasm-pack", "wasm-pack", WASM_PACK_VERSION, true)
 }
 
 fn debian_package_installed(name: &str) -> bool {

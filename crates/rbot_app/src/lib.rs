@@ -287,12 +287,17 @@ impl RbotApp {
         });
     }
 
+    /// Indices of the lessons of `chapter`, in registry order.
+    fn lessons_in(&self, chapter: Chapter) -> Vec<usize> {
+        (0..self.lessons.len())
+            .filter(|&i| self.lessons[i].chapter() == chapter)
+            .collect()
+    }
+
     fn index_ui(&mut self, ui: &mut Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
             for chapter in Chapter::ALL {
-                let in_chapter: Vec<usize> = (0..self.lessons.len())
-                    .filter(|&i| self.lessons[i].chapter() == chapter)
-                    .collect();
+                let in_chapter = self.lessons_in(chapter);
                 if in_chapter.is_empty() {
                     continue;
                 }
@@ -322,9 +327,7 @@ impl RbotApp {
             );
             ui.add_space(8.0);
             for chapter in Chapter::ALL {
-                let in_chapter: Vec<usize> = (0..self.lessons.len())
-                    .filter(|&i| self.lessons[i].chapter() == chapter)
-                    .collect();
+                let in_chapter = self.lessons_in(chapter);
                 if in_chapter.is_empty() {
                     continue;
                 }

@@ -265,31 +265,21 @@ impl Painter2d {
         let thin = Stroke::new(1.0, color);
         let axis = Stroke::new(1.0, axis_color);
         let mut lines = Vec::new();
-        let first = (lo.x / spacing).floor() as i64;
-        let last = (hi.x / spacing).ceil() as i64;
-        for k in first..=last {
-            let x = k as f32 * spacing;
-            let stroke = if k == 0 { axis } else { thin };
-            lines.push(Shape::line_segment(
-                [
-                    self.to_screen(Vec2::new(x, lo.y)),
-                    self.to_screen(Vec2::new(x, hi.y)),
-                ],
-                stroke,
-            ));
-        }
-        let first = (lo.y / spacing).floor() as i64;
-        let last = (hi.y / spacing).ceil() as i64;
-        for k in first..=last {
-            let y = k as f32 * spacing;
-            let stroke = if k == 0 { axis } else { thin };
-            lines.push(Shape::line_segment(
-                [
-                    self.to_screen(Vec2::new(lo.x, y)),
-                    self.to_screen(Vec2::new(hi.x, y)),
-                ],
-                stroke,
-            ));
+        // Vertical lines (x = k·spacing), then horizontal ones (y = k·spacing).
+        for (from, to, along_x) in [(lo.x, hi.x, true), (lo.y, hi.y, false)] {
+            for k in (from / spacing).floor() as i64..=(to / spacing).ceil() as i64 {
+                let c = k as f32 * spacing;
+                let (a, b) = if along_x {
+                    (Vec2::new(c, lo.y), Vec2::new(c, hi.y))
+                } else {
+                    (Vec2::new(lo.x, c), Vec2::new(hi.x, c))
+                };
+                let stroke = if k == 0 { axis } else { thin };
+                lines.push(Shape::line_segment(
+                    [self.to_screen(a), self.to_screen(b)],
+                    stroke,
+                ));
+            }
         }
         self.painter.extend(lines);
     }
