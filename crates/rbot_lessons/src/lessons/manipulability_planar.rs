@@ -733,6 +733,32 @@ fn exercise_folded_pose(ui: &mut Ui, ex3: &mut ExerciseState, report: &PlanarRep
     );
 }
 
+/// Screen direction (unit, y down) in which to put the label of joint `k`: away from the links that
+/// meet there, so that the label never sits on the arm.
+fn label_offset(points: &[Vec2], k: usize) -> EVec2 {
+    let towards = |from: Vec2, to: Vec2| (to - from).normalize_or_zero();
+    let mut links = Vec2::ZERO;
+    if k > 0 {
+        links += towards(points[k], points[k - 1]);
+    } else {
+        // The base: pretend a link comes in from below, where the ground symbol is.
+        links += Vec2::new(0.0, -1.0);
+    }
+    if let Some(&next) = points.get(k + 1) {
+        links += towards(points[k], next);
+    }
+    let away = if links.length() > 1e-3 {
+        -links.normalize()
+    } else {
+        // Two links folded straight back on each other: go across them.
+        let along = points
+            .get(k + 1)
+            .map_or(Vec2::X, |&n| towards(points[k], n));
+        Vec2::new(-along.y, along.x)
+    };
+    EVec2::new(away.x, -away.y)
+}
+
 /// What the 2D view draws, converted to render precision once per frame.
 struct Scene<'a> {
     palette: Palette,
@@ -880,7 +906,7 @@ impl<'a> Scene<'a> {
             p.disc(pt, r, palette.joint, outline);
             p.label(
                 pt,
-                EVec2::new(-14.0, -14.0),
+                label_offset(&self.points, k) * 16.0,
                 &format!("θ{}", k + 1),
                 palette.text,
             );
