@@ -307,31 +307,25 @@ impl ManipulabilityPlanar {
 
         ui.horizontal_wrapped(|ui| {
             ui.label("Poses:");
-            let stretched: Vec<f64> = vec![0.0; dof];
-            if ui
-                .button("Stretched")
-                .on_hover_text("Every joint at 0°: the arm points along x")
-                .clicked()
-            {
-                self.set_pose_deg(&stretched);
-            }
-            let mut folded = vec![0.0; dof];
-            folded[1] = 180.0;
-            if ui
-                .button("Folded")
-                .on_hover_text("θ2 = 180°: the second link folds back onto the first")
-                .clicked()
-            {
-                self.set_pose_deg(&folded);
-            }
-            let mut elbow = vec![0.0; dof];
-            elbow[1] = 90.0;
-            if ui
-                .button("Elbow 90°")
-                .on_hover_text("θ2 = 90°, all other joints at 0°")
-                .clicked()
-            {
-                self.set_pose_deg(&elbow);
+            // Every joint at 0° except θ2.
+            for (label, hint, theta2_deg) in [
+                (
+                    "Stretched",
+                    "Every joint at 0°: the arm points along x",
+                    0.0,
+                ),
+                (
+                    "Folded",
+                    "θ2 = 180°: the second link folds back onto the first",
+                    180.0,
+                ),
+                ("Elbow 90°", "θ2 = 90°, all other joints at 0°", 90.0),
+            ] {
+                if ui.button(label).on_hover_text(hint).clicked() {
+                    let mut pose = vec![0.0; dof];
+                    pose[1] = theta2_deg;
+                    self.set_pose_deg(&pose);
+                }
             }
             if ui
                 .button("Reset")
