@@ -20,6 +20,9 @@ fn main() -> eframe::Result {
         "rbot",
         options,
         Box::new(move |cc| {
+            if let Some(render_state) = cc.wgpu_render_state.as_ref() {
+                rbot_scene::view3d::install(render_state);
+            }
             let ctx = cc.egui_ctx.clone();
             let app = rbot_app::RbotApp::new(
                 &cc.egui_ctx,

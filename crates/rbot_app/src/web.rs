@@ -134,6 +134,9 @@ impl WebHandle {
                 web_options,
                 Box::new(move |cc| {
                     cc.egui_ctx.add_plugin(Inspector { json: widgets });
+                    if let Some(render_state) = cc.wgpu_render_state.as_ref() {
+                        rbot_scene::view3d::install(render_state);
+                    }
                     ctx_cell.replace(Some(cc.egui_ctx.clone()));
                     let on_change_cell = Rc::clone(&query_cell);
                     let app = RbotApp::new(

@@ -9,13 +9,17 @@
 //! - [`palette`]: the colours every lesson uses for the same meaning (links, joints, velocity and force
 //!   ellipses, singular states), for dark and light themes.
 //!
-//! The 3D viewport (wgpu inside egui, depth buffer, orbit camera) lands with the chapter-3 lessons.
+//! - [`view3d`]: the 3D viewport — a wgpu renderer inside egui (paint callbacks, its own depth buffer
+//!   and 4× MSAA), an orbit camera, lit meshes, triads, lines, a ground grid, labels and picking.
+//! - [`convert`]: the one place where the core's `f64` becomes the renderer's `f32` (2D and 3D).
 
 pub mod convert;
 pub mod fonts;
 pub mod palette;
 pub mod view2d;
+pub mod view3d;
 
 /// The f32 vector library of the render transforms, re-exported so lessons use the same version.
 pub use glam;
 pub use view2d::{Camera2d, Painter2d, View2d, ViewResponse};
+pub use view3d::{OrbitCamera, Scene3d, View3dResponse, Viewport3d};

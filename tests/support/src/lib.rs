@@ -48,13 +48,24 @@ pub fn lavapipe_setup() -> egui_wgpu::WgpuSetup {
     egui_wgpu::WgpuSetup::CreateNew(setup)
 }
 
+/// A wgpu renderer for snapshots: lavapipe, egui's predictable settings, and rbot's 3D viewport
+/// installed (as the app does at start-up).
+pub fn lavapipe_renderer() -> egui_kittest::wgpu::WgpuTestRenderer {
+    let render_state = egui_kittest::wgpu::create_render_state(
+        lavapipe_setup(),
+        egui_wgpu::RendererOptions::PREDICTABLE,
+    );
+    rbot_scene::view3d::install(&render_state);
+    egui_kittest::wgpu::WgpuTestRenderer::from_render_state(render_state)
+}
+
 /// A harness builder with rbot's fixed snapshot settings: `size` points, 1 pixel per point, dark
-/// theme, rbot's fonts, rendered by lavapipe.
+/// theme, rbot's fonts, rendered by lavapipe with the 3D viewport installed.
 pub fn harness_builder<State>(size: egui::Vec2) -> HarnessBuilder<State> {
     Harness::<State>::builder()
         .with_size(size)
         .with_pixels_per_point(1.0)
         .with_theme(egui::Theme::Dark)
         .with_context_setup(rbot_scene::fonts::install)
-        .wgpu_setup(lavapipe_setup())
+        .renderer(lavapipe_renderer())
 }
