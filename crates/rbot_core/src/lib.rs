@@ -29,6 +29,10 @@ pub mod angles;
 pub mod errata;
 pub mod kinematics;
 pub mod manipulability;
+pub mod mr;
+pub mod screw;
+pub mod se3;
+pub mod so3;
 
 /// The one absolute tolerance for "numerically zero" quantities of order one (lengths in metres,
 /// angles in radians), after the Modern Robotics library's `NearZero`.

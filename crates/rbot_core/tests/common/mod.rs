@@ -16,6 +16,8 @@
     reason = "exact zeros at singularities are the contract under test"
 )]
 
+pub mod rigid;
+
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rbot_core::kinematics::{planar_fk, planar_jacobian, planar_joint_positions};
 use rbot_core::manipulability::{analyze, yoshikawa};

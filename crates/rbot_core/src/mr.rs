@@ -1,0 +1,185 @@
+//! The rigid-body functions of the Modern Robotics library (Lynch & Park, chapter 3), with the
+//! book's argument order and conventions (`[ω; v]` twists, exponential coordinates `Sθ`), in
+//! snake_case (`MatrixExp6` is [`matrix_exp6`]; the book's name is a doc alias, so searching the
+//! docs for it finds the function).
+//!
+//! Each is a thin wrapper over [`crate::so3`] or [`crate::se3`] — one implementation of each formula.
+//! Where the book's code is fragile this library is not:
+//! - the exponentials stay accurate for tiny non-zero angles (the book returns `I` below `NearZero`,
+//!   dropping a `1e-7` rad rotation);
+//! - the logarithms return a true logarithm at `θ = π` (axis from the symmetric part) and use series
+//!   near `0`;
+//! - [`axis_ang3`] and [`axis_ang6`] of a zero vector return `(0, 0)` instead of dividing by zero;
+//! - [`distance_to_so3`] and [`distance_to_se3`] return `∞` where the book returns `1e9`.
+
+use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
+
+use crate::{screw, se3, so3};
+
+/// `R⁻¹ = Rᵀ` for a rotation.
+#[doc(alias = "RotInv")]
+pub fn rot_inv(r: &Matrix3<f64>) -> Matrix3<f64> {
+    r.transpose()
+}
+
+/// `[ω]`, the skew-symmetric matrix of `ω` ([`so3::hat`]).
+#[doc(alias = "VecToso3")]
+pub fn vec_to_so3(omega: &Vector3<f64>) -> Matrix3<f64> {
+    so3::hat(omega)
+}
+
+/// `ω` from `[ω]` ([`so3::vee`]).
+#[doc(alias = "so3ToVec")]
+pub fn so3_to_vec(so3mat: &Matrix3<f64>) -> Vector3<f64> {
+    so3::vee(so3mat)
+}
+
+/// Splits exponential coordinates `ωθ` into the unit axis `ω = ωθ/‖ωθ‖` and the angle `θ = ‖ωθ‖`.
+///
+/// A zero vector (the book divides by zero) gives `(0, 0)`: no axis, no angle. A non-finite input
+/// gives `NaN`s.
+#[doc(alias = "AxisAng3")]
+pub fn axis_ang3(expc3: &Vector3<f64>) -> (Vector3<f64>, f64) {
+    let theta = expc3.norm();
+    if theta == 0.0 {
+        (Vector3::zeros(), 0.0)
+    } else {
+        (expc3 / theta, theta)
+    }
+}
+
+/// `e^{[ω]θ}` from the so(3) matrix `[ωθ]` ([`so3::exp`] of its vector; accurate for tiny angles).
+#[doc(alias = "MatrixExp3")]
+pub fn matrix_exp3(so3mat: &Matrix3<f64>) -> Matrix3<f64> {
+    so3::exp(&so3::vee(so3mat))
+}
+
+/// `[ωθ]`, the so(3) matrix logarithm of a rotation ([`so3::log`]; `θ ∈ [0, π]`).
+#[doc(alias = "MatrixLog3")]
+pub fn matrix_log3(r: &Matrix3<f64>) -> Matrix3<f64> {
+    so3::hat(&so3::log(r))
+}
+
+/// `T = [[R, p], [0, 1]]` ([`se3::from_parts`]).
+#[doc(alias = "RpToTrans")]
+pub fn rp_to_trans(r: &Matrix3<f64>, p: &Vector3<f64>) -> Matrix4<f64> {
+    se3::from_parts(r, p)
+}
+
+/// `(R, p)` from `T` ([`se3::parts`]).
+#[doc(alias = "TransToRp")]
+pub fn trans_to_rp(t: &Matrix4<f64>) -> (Matrix3<f64>, Vector3<f64>) {
+    se3::parts(t)
+}
+
+/// `T⁻¹ = [[Rᵀ, −Rᵀp], [0, 1]]` ([`se3::inverse`]).
+#[doc(alias = "TransInv")]
+pub fn trans_inv(t: &Matrix4<f64>) -> Matrix4<f64> {
+    se3::inverse(t)
+}
+
+/// `[V]` for `V = [ω; v]` ([`se3::hat`]).
+#[doc(alias = "VecTose3")]
+pub fn vec_to_se3(v: &Vector6<f64>) -> Matrix4<f64> {
+    se3::hat(v)
+}
+
+/// `V = [ω; v]` from `[V]` ([`se3::vee`]).
+#[doc(alias = "se3ToVec")]
+pub fn se3_to_vec(se3mat: &Matrix4<f64>) -> Vector6<f64> {
+    se3::vee(se3mat)
+}
+
+/// `Ad_T = [[R, 0], [[p]R, R]]` ([`se3::adjoint`]).
+#[doc(alias = "Adjoint")]
+pub fn adjoint(t: &Matrix4<f64>) -> Matrix6<f64> {
+    se3::adjoint(t)
+}
+
+/// The screw axis `S = [s; −s × q + h s]` through the point `q` with direction `s` and pitch `h`
+/// (as the book: `s` is used as given and should be a unit vector; [`screw::Twist::from_axis`]
+/// normalises and validates instead).
+#[doc(alias = "ScrewToAxis")]
+pub fn screw_to_axis(q: &Vector3<f64>, s: &Vector3<f64>, h: f64) -> Vector6<f64> {
+    screw::screw_vector(q, s, h)
+}
+
+/// Splits exponential coordinates `Sθ` into the unit screw `S` and the distance `θ`: `θ = ‖ω‖`, or
+/// `θ = ‖v‖` when `‖ω‖ ≤` [`crate::NEAR_ZERO`] (a pure translation), and `S = Sθ/θ`. A zero vector (the
+/// book divides by zero) gives `(0, 0)`; a non-finite input gives `NaN`s.
+#[doc(alias = "AxisAng6")]
+pub fn axis_ang6(expc6: &Vector6<f64>) -> (Vector6<f64>, f64) {
+    let theta = screw::twist_magnitude(expc6);
+    if theta == 0.0 {
+        (Vector6::zeros(), 0.0)
+    } else {
+        (expc6 / theta, theta)
+    }
+}
+
+/// `e^{[S]θ}` from the se(3) matrix `[Sθ]` ([`se3::exp`] of its vector; accurate for tiny angles).
+#[doc(alias = "MatrixExp6")]
+pub fn matrix_exp6(se3mat: &Matrix4<f64>) -> Matrix4<f64> {
+    se3::exp(&se3::vee(se3mat))
+}
+
+/// `[Sθ]`, the se(3) matrix logarithm of a transform ([`se3::log`]).
+#[doc(alias = "MatrixLog6")]
+pub fn matrix_log6(t: &Matrix4<f64>) -> Matrix4<f64> {
+    se3::hat(&se3::log(t))
+}
+
+/// The nearest rotation in the Frobenius norm ([`so3::project`], SVD-based).
+#[doc(alias = "ProjectToSO3")]
+pub fn project_to_so3(mat: &Matrix3<f64>) -> Matrix3<f64> {
+    so3::project(mat)
+}
+
+/// The nearest transform ([`se3::project`]).
+#[doc(alias = "ProjectToSE3")]
+pub fn project_to_se3(mat: &Matrix4<f64>) -> Matrix4<f64> {
+    se3::project(mat)
+}
+
+/// `‖RᵀR − I‖_F` if `det R > 0`, else `∞` ([`so3::distance`]).
+#[doc(alias = "DistanceToSO3")]
+pub fn distance_to_so3(mat: &Matrix3<f64>) -> f64 {
+    so3::distance(mat)
+}
+
+/// The book's distance to SE(3) ([`se3::distance`]).
+#[doc(alias = "DistanceToSE3")]
+pub fn distance_to_se3(mat: &Matrix4<f64>) -> f64 {
+    se3::distance(mat)
+}
+
+/// The book's tolerance for [`test_if_so3`] and [`test_if_se3`].
+pub const TEST_TOLERANCE: f64 = 1e-3;
+
+/// `true` when [`distance_to_so3`] is below the book's `1e-3` (looser than [`so3::check_rotation`]).
+#[doc(alias = "TestIfSO3")]
+pub fn test_if_so3(mat: &Matrix3<f64>) -> bool {
+    distance_to_so3(mat) < TEST_TOLERANCE
+}
+
+/// `true` when [`distance_to_se3`] is below the book's `1e-3`.
+#[doc(alias = "TestIfSE3")]
+pub fn test_if_se3(mat: &Matrix4<f64>) -> bool {
+    distance_to_se3(mat) < TEST_TOLERANCE
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn zero_vectors_have_no_axis() {
+        assert_eq!(axis_ang3(&Vector3::zeros()), (Vector3::zeros(), 0.0));
+        assert_eq!(axis_ang6(&Vector6::zeros()), (Vector6::zeros(), 0.0));
+        let (s, t) = axis_ang6(&Vector6::new(0.0, 0.0, 0.0, 0.0, 3.0, 4.0));
+        assert!((t - 5.0).abs() < 1e-15 && (s[5] - 0.8).abs() < 1e-15);
+        assert!(axis_ang3(&Vector3::new(f64::NAN, 0.0, 0.0)).1.is_nan());
+    }
+}
