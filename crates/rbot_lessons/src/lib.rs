@@ -12,6 +12,7 @@ pub mod exercise;
 pub mod format;
 pub mod lessons;
 pub mod registry;
+pub mod space;
 pub mod url_state;
 pub mod widgets;
 
