@@ -30,6 +30,7 @@ pub mod errata;
 pub mod kinematics;
 pub mod manipulability;
 pub mod mr;
+pub mod rotation;
 pub mod screw;
 pub mod se3;
 pub mod so3;

@@ -16,6 +16,11 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use approx::assert_relative_eq;
 use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 use rbot_core::mr;
+use rbot_core::rotation::{
+    Axis, AxisAngle, ElementaryRotation, EulerOrder, Frame, LockedCombination, compose,
+    compose_steps, distance_to_singularity, euler_to_matrix, matrix_to_euler, quaternion_pair, rx,
+    rz,
+};
 use rbot_core::screw::{Pitch, Twist, Wrench, reciprocal_product};
 use rbot_core::se3;
 use rbot_core::so3::{self, LogBranch, NotRotation};
@@ -257,4 +262,93 @@ fn reciprocal_screws() {
     let couple = Wrench::new(Vector3::z(), Vector3::zeros());
     assert_eq!(couple.power(&spin), 1.0);
     assert_eq!(couple.pitch(), Pitch::Infinite);
+}
+
+/// Rz(π/2) in ZYX is yaw π/2, pitch 0, roll 0 (or the other branch (−π/2, π, π)); XYZ of the same
+/// matrix: a rotation about z only is (0, 0, π/2).
+#[test]
+fn euler_angles_of_a_quarter_turn_about_z() {
+    let r = rz(FRAC_PI_2);
+    let d = matrix_to_euler(EulerOrder::Zyx, &r);
+    let s = d.solutions();
+    assert_relative_eq!(s[0][0], FRAC_PI_2, epsilon = 1e-15);
+    assert_relative_eq!(s[0][1], 0.0, epsilon = 1e-15);
+    assert_relative_eq!(s[1][0], -FRAC_PI_2, epsilon = 1e-15);
+    assert_relative_eq!(s[1][1], PI, epsilon = 1e-15);
+    let xyz = matrix_to_euler(EulerOrder::Xyz, &r).solutions()[0];
+    assert_relative_eq!(xyz[2], FRAC_PI_2, epsilon = 1e-15);
+    // ZYZ: β = 0 is the gimbal lock, α + γ = π/2.
+    let lock = *matrix_to_euler(EulerOrder::Zyz, &r).gimbal_lock().unwrap();
+    assert_eq!(lock.combination, LockedCombination::Sum);
+    assert_relative_eq!(lock.value, FRAC_PI_2, epsilon = 1e-15);
+    assert_eq!(distance_to_singularity(EulerOrder::Zyx, &r), FRAC_PI_2);
+}
+
+/// Pitch ±π/2 locks ZYX: Rz(a)Ry(π/2)Rx(c) = Rz(a − c)Ry(π/2) (roll turns about the same line as
+/// yaw but in the opposite sense), and Rz(a)Ry(−π/2)Rx(c) = Rz(a + c)Ry(−π/2).
+#[test]
+fn zyx_gimbal_lock_at_pitch_plus_minus_half_pi() {
+    let up = matrix_to_euler(
+        EulerOrder::Zyx,
+        &euler_to_matrix(EulerOrder::Zyx, [0.5, FRAC_PI_2, 0.2]),
+    );
+    let lock = up.gimbal_lock().unwrap();
+    assert_eq!(
+        (lock.middle, lock.combination),
+        (FRAC_PI_2, LockedCombination::Difference)
+    );
+    assert_relative_eq!(lock.value, 0.3, epsilon = 1e-15);
+    let down = matrix_to_euler(
+        EulerOrder::Zyx,
+        &euler_to_matrix(EulerOrder::Zyx, [0.5, -FRAC_PI_2, 0.2]),
+    );
+    let lock = down.gimbal_lock().unwrap();
+    assert_eq!(
+        (lock.middle, lock.combination),
+        (-FRAC_PI_2, LockedCombination::Sum)
+    );
+    assert_relative_eq!(lock.value, 0.7, epsilon = 1e-15);
+    assert_eq!(down.solutions(), vec![[lock.value, -FRAC_PI_2, 0.0]]);
+}
+
+/// Rx(π/2) has q = (cos π/4, sin π/4, 0, 0) and −q.
+#[test]
+fn quaternion_of_a_quarter_turn_about_x() {
+    let [q, n] = quaternion_pair(&rx(FRAC_PI_2));
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    for (a, b) in q.iter().zip([h, h, 0.0, 0.0]) {
+        assert_relative_eq!(*a, b, epsilon = 1e-15);
+    }
+    assert_eq!(n, q.map(|x| -x));
+}
+
+/// Fixed versus current axes: first Rz(π/2), then a quarter turn about x. About the fixed x the
+/// product is Rx Rz; about the new x (which is the old y) it is Rz Rx — different matrices.
+#[test]
+fn fixed_and_current_axes_differ() {
+    let steps = |frame| {
+        [
+            ElementaryRotation {
+                axis: Axis::Z,
+                angle: FRAC_PI_2,
+                frame,
+            },
+            ElementaryRotation {
+                axis: Axis::X,
+                angle: FRAC_PI_2,
+                frame,
+            },
+        ]
+    };
+    let fixed = compose(&steps(Frame::Fixed));
+    let current = compose(&steps(Frame::Current));
+    assert_relative_eq!(fixed, rx(FRAC_PI_2) * rz(FRAC_PI_2), epsilon = 1e-15);
+    assert_relative_eq!(current, rz(FRAC_PI_2) * rx(FRAC_PI_2), epsilon = 1e-15);
+    assert!((fixed - current).norm() > 1.0);
+    // The body x axis after both steps about current axes: Rz Rx maps x to Rz x = y.
+    assert_relative_eq!(current * Vector3::x(), Vector3::y(), epsilon = 1e-15);
+    assert_eq!(compose_steps(&steps(Frame::Current)).len(), 3);
+    let aa = AxisAngle::from_matrix(&current).unwrap();
+    assert_relative_eq!(aa.to_matrix(), current, epsilon = 1e-15);
+    assert_relative_eq!(aa.angle, 2.0 * PI / 3.0, epsilon = 1e-15);
 }

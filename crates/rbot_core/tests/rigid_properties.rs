@@ -10,6 +10,7 @@ mod common;
 use common::rigid;
 use nalgebra::{Matrix3, Matrix4, Vector3, Vector6};
 use proptest::prelude::*;
+use rbot_core::rotation::EulerOrder;
 use rbot_core::{se3, so3};
 
 fn unit_vector() -> impl Strategy<Value = Vector3<f64>> {
@@ -38,6 +39,22 @@ fn transform() -> impl Strategy<Value = Matrix4<f64>> {
 
 fn twist() -> impl Strategy<Value = Vector6<f64>> {
     (vector(2.0), vector(2.0)).prop_map(|(w, v)| se3::stack(&w, &v))
+}
+
+fn euler_case() -> impl Strategy<Value = (EulerOrder, [f64; 3])> {
+    use std::f64::consts::PI;
+    (
+        0usize..12,
+        0..rigid::MIDDLE_REGIMES,
+        -PI..PI,
+        -PI..PI,
+        0.0f64..1.0,
+        0.0f64..1.0,
+    )
+        .prop_map(|(o, regime, a0, a2, u, v)| {
+            let order = EulerOrder::ALL[o];
+            (order, rigid::euler_angles(order, regime, a0, a2, u, v))
+        })
 }
 
 proptest! {
@@ -88,5 +105,20 @@ proptest! {
         prop_assert!(se3::check_transform(&t).is_err());
         let _ = se3::log(&t);
         prop_assert!(rbot_core::screw::Twist::from_axis(&Vector3::zeros(), &Vector3::new(x, 0.0, 0.0), 0.0).is_err());
+    }
+
+    #[test]
+    fn euler_round_trip((order, angles) in euler_case()) {
+        rigid::euler_round_trip(order, angles).map_err(TestCaseError::fail)?;
+    }
+
+    #[test]
+    fn quaternion_round_trip(axis in unit_vector(), theta in angle()) {
+        rigid::quaternion_round_trip(&axis, theta).map_err(TestCaseError::fail)?;
+    }
+
+    #[test]
+    fn composition_matches_euler((order, angles) in euler_case()) {
+        rigid::composition_matches_euler(order, angles).map_err(TestCaseError::fail)?;
     }
 }

@@ -72,3 +72,27 @@ fn projection_properties() {
         rigid::projection_properties(&r, &e)
     });
 }
+
+#[test]
+fn euler_round_trip() {
+    for_samples(107, |rng| {
+        let (order, angles) = rng.euler_case();
+        rigid::euler_round_trip(order, angles)
+    });
+}
+
+#[test]
+fn quaternion_round_trip() {
+    for_samples(108, |rng| {
+        let (axis, theta) = (rng.unit_vector(), rng.angle());
+        rigid::quaternion_round_trip(&axis, theta)
+    });
+}
+
+#[test]
+fn composition_matches_euler() {
+    for_samples(109, |rng| {
+        let (order, angles) = rng.euler_case();
+        rigid::composition_matches_euler(order, angles)
+    });
+}

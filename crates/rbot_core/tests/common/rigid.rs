@@ -5,6 +5,11 @@
 use std::f64::consts::PI;
 
 use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
+use rbot_core::rotation::{
+    ElementaryRotation, EulerInput, EulerOrder, Frame, compose, compose_steps,
+    distance_to_singularity, euler_to_matrix, matrix_to_euler, quaternion_from_axis_angle,
+    quaternion_from_matrix, quaternion_pair, quaternion_to_matrix, quaternion_wxyz,
+};
 use rbot_core::screw::{Twist, Wrench, reciprocal_product};
 use rbot_core::{se3, so3};
 
@@ -262,4 +267,169 @@ pub fn projection_properties(r: &Matrix3<f64>, noise: &Matrix3<f64>) -> Result<(
     let mut m = se3::from_parts(&(r + noise), &Vector3::new(1.0, 2.0, 3.0));
     m[(3, 1)] = 0.2;
     is_transform(&se3::project(&m), "project_to_se3")
+}
+
+/// The middle-angle regimes of the Euler tests: uniform, exactly singular, within a hair of a
+/// singularity (log-uniform distance 1e-13…1e-5, either side).
+pub const MIDDLE_REGIMES: usize = 3;
+
+/// The middle angle for `order` in a regime from unit samples `u`, `v`.
+pub fn middle_of_regime(order: EulerOrder, regime: usize, u: f64, v: f64) -> f64 {
+    let singular = order.singular_middle_angles()[usize::from(v < 0.5)];
+    match regime % MIDDLE_REGIMES {
+        0 => {
+            if order.is_proper() {
+                u * PI
+            } else {
+                (u - 0.5) * PI
+            }
+        }
+        1 => singular,
+        _ => {
+            let d = 10f64.powf(-13.0 + 8.0 * u);
+            if (v * 4.0).fract() < 0.5 {
+                singular + d
+            } else {
+                singular - d
+            }
+        }
+    }
+}
+
+/// Every Euler solution maps back to `R` (also exactly at and next to a singularity), angles lie in
+/// (−π, π], the count is 2 (regular) or 1 (singular), the gimbal-lock family maps back too, and the
+/// reported distance to the singularity matches the middle angle.
+pub fn euler_round_trip(order: EulerOrder, angles: [f64; 3]) -> Result<(), String> {
+    let r = euler_to_matrix(order, angles);
+    is_rotation(&r, "euler_to_matrix")?;
+    let d = matrix_to_euler(order, &r);
+    ensure(matches!(d.input(), EulerInput::Rotation), || {
+        format!("{:?}", d.input())
+    })?;
+    let sols = d.solutions();
+    ensure(sols.len() == if d.is_singular() { 1 } else { 2 }, || {
+        format!("{} solutions, singular = {}", sols.len(), d.is_singular())
+    })?;
+    for s in &sols {
+        ensure(s.iter().all(|a| *a > -PI && *a <= PI), || {
+            format!("{s:?} not wrapped")
+        })?;
+        let back = euler_to_matrix(order, *s);
+        let err = (back - r).norm();
+        let tol = if d.is_singular() { 5e-9 } else { 1e-12 };
+        ensure(err < tol, || {
+            format!("{order:?} {angles:?}: solution {s:?} maps back with error {err:e}")
+        })?;
+    }
+    let dist = distance_to_singularity(order, &r);
+    if let Some(lock) = d.gimbal_lock() {
+        ensure(
+            dist < rbot_core::rotation::EULER_SINGULARITY_TOLERANCE,
+            || format!("distance {dist}"),
+        )?;
+        for last in [-2.5, 0.7] {
+            let s = lock.solution_with_last(last);
+            let err = (euler_to_matrix(order, s) - r).norm();
+            ensure(err < 5e-9, || format!("family member {s:?} off by {err:e}"))?;
+        }
+    } else {
+        // The distance is that of the first solution's middle angle.
+        let m = sols[0][1];
+        let direct = order
+            .singular_middle_angles()
+            .iter()
+            .map(|s| (m - s).abs())
+            .fold(f64::INFINITY, f64::min);
+        ensure((direct - dist).abs() < 1e-9, || {
+            format!("distance {dist} but middle angle {m}")
+        })?;
+    }
+    Ok(())
+}
+
+/// Quaternion ↔ matrix round trips (up to sign), the ± pair, and the quaternion of an axis–angle.
+pub fn quaternion_round_trip(axis: &Vector3<f64>, theta: f64) -> Result<(), String> {
+    let r = so3::exp(&(axis * theta));
+    let q = quaternion_from_matrix(&r);
+    let back = quaternion_to_matrix(&q);
+    is_rotation(&back, "quaternion_to_matrix")?;
+    ensure((back - r).norm() < 1e-12, || {
+        format!("R → q → R off by {:e}", (back - r).norm())
+    })?;
+    let qa = quaternion_from_axis_angle(axis, theta).map_err(|e| e.to_string())?;
+    let (a, b) = (quaternion_wxyz(&q), quaternion_wxyz(&qa));
+    let same = (0..4).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
+    let opposite = (0..4).map(|i| (a[i] + b[i]).abs()).fold(0.0, f64::max);
+    ensure(same.min(opposite) < 1e-12, || {
+        format!("q(R) = {a:?}, q(axis, angle) = {b:?}")
+    })?;
+    let [p, n] = quaternion_pair(&r);
+    ensure(p[0] >= 0.0 && (0..4).all(|i| p[i] == -n[i]), || {
+        format!("pair {p:?} {n:?}")
+    })?;
+    // Both signs give the same matrix.
+    let qn =
+        nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(n[0], n[1], n[2], n[3]));
+    ensure((quaternion_to_matrix(&qn) - r).norm() < 1e-12, || {
+        "−q gives another matrix".to_owned()
+    })
+}
+
+/// Intrinsic (current-axes) steps i, j, k compose to `euler_to_matrix`, the same rotations about
+/// fixed axes in reverse order give the same matrix, and every intermediate product is a rotation.
+pub fn composition_matches_euler(order: EulerOrder, angles: [f64; 3]) -> Result<(), String> {
+    let axes = order.axes();
+    let current: Vec<ElementaryRotation> = (0..3)
+        .map(|n| ElementaryRotation {
+            axis: axes[n],
+            angle: angles[n],
+            frame: Frame::Current,
+        })
+        .collect();
+    let fixed: Vec<ElementaryRotation> = (0..3)
+        .rev()
+        .map(|n| ElementaryRotation {
+            axis: axes[n],
+            angle: angles[n],
+            frame: Frame::Fixed,
+        })
+        .collect();
+    let r = euler_to_matrix(order, angles);
+    let steps = compose_steps(&current);
+    ensure(steps.len() == 4, || "compose_steps length".to_owned())?;
+    for (n, s) in steps.iter().enumerate() {
+        is_rotation(s, &format!("step {n}"))?;
+    }
+    ensure((compose(&current) - r).norm() < 1e-14, || {
+        "current-axes composition ≠ Euler".to_owned()
+    })?;
+    ensure((steps[3] - r).norm() < 1e-14, || {
+        "last step ≠ composition".to_owned()
+    })?;
+    ensure((compose(&fixed) - r).norm() < 1e-14, || {
+        "fixed-axes reversed ≠ Euler".to_owned()
+    })
+}
+
+/// Euler angles for `order`: first and last uniform in (−π, π], the middle from a regime of
+/// [`middle_of_regime`].
+pub fn euler_angles(
+    order: EulerOrder,
+    regime: usize,
+    a0: f64,
+    a2: f64,
+    u: f64,
+    v: f64,
+) -> [f64; 3] {
+    [a0, middle_of_regime(order, regime, u, v), a2]
+}
+
+impl SplitMix64 {
+    pub fn euler_case(&mut self) -> (EulerOrder, [f64; 3]) {
+        let order = EulerOrder::ALL[self.int(0, 11)];
+        let regime = self.int(0, MIDDLE_REGIMES - 1);
+        let (a0, a2) = (self.uniform(-PI, PI), self.uniform(-PI, PI));
+        let (u, v) = (self.uniform(0.0, 1.0), self.uniform(0.0, 1.0));
+        (order, euler_angles(order, regime, a0, a2, u, v))
+    }
 }
