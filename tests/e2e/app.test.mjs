@@ -5,7 +5,8 @@
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
 import { startServer } from "./server.mjs";
-import { SITE_DIR, findWidget, inspect, launch, open, pixelDiff, saveArtifact, waitForApp, waitForDrawn } from "./browser.mjs";
+import { PNG } from "pngjs";
+import { SITE_DIR, findWidget, inspect, launch, open, pixelDiff, pixelStats, saveArtifact, waitForApp, waitForDrawn } from "./browser.mjs";
 
 let server;
 let browser;
@@ -182,3 +183,65 @@ test("a panic shows the error overlay instead of a frozen canvas", async () => {
   assert.ok(problems.some((p) => p.includes("rbot test panic")), "the panic is also logged");
   await context.close();
 });
+
+/** The chapter-3 lessons, each with a 3D view. */
+const RIGID_BODY_LESSONS = [
+  "rotation_composition",
+  "euler_angles",
+  "rodrigues",
+  "screws_and_twists",
+  "rigid_body_velocity",
+  "homogeneous_transforms",
+];
+
+/** Crops a PNG to a rectangle (CSS pixels = device pixels here) and returns the raw RGBA rows. */
+function crop(png, { x, y, w, h }) {
+  const img = PNG.sync.read(png);
+  const out = new PNG({ width: Math.floor(w), height: Math.floor(h) });
+  for (let row = 0; row < out.height; row++) {
+    for (let col = 0; col < out.width; col++) {
+      const si = ((Math.floor(y) + row) * img.width + Math.floor(x) + col) * 4;
+      const di = (row * out.width + col) * 4;
+      for (let k = 0; k < 4; k++) out.data[di + k] = img.data[si + k];
+    }
+  }
+  return PNG.sync.write(out);
+}
+
+for (const lesson of RIGID_BODY_LESSONS) {
+  test(`${lesson}: the 3D view draws on WebGL2 and dragging in it orbits the camera`, async () => {
+    const { page, context, problems } = await open(browser, `${base}/index.html?lesson=${lesson}`);
+    await waitForApp(page);
+    const canvas = page.locator("#rbot-canvas");
+    const before = await waitForDrawn(canvas);
+    await saveArtifact(`${lesson}-before.png`, before);
+    const widgets = await inspect(page);
+    const views = (await widgets()).filter((w) => w.role === "Canvas");
+    assert.ok(views.length >= 1, `the lesson has a 3D view: ${JSON.stringify(views)}`);
+    const view = views[0];
+    // The 3D image itself drew: many colours inside the view's rectangle (not just the background).
+    const stats = pixelStats(crop(before, view));
+    assert.ok(stats.colours >= 24 && stats.nonBackground > 0.02, `the 3D view shows a scene: ${JSON.stringify(stats)}`);
+
+    const box = await canvas.boundingBox();
+    // Drag near the view's top-left corner, away from the body in the middle (which may be draggable).
+    const x0 = box.x + view.x + view.w * 0.12;
+    const y0 = box.y + view.y + view.h * 0.2;
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    await page.mouse.move(x0 + view.w * 0.3, y0 + 20, { steps: 12 });
+    await page.mouse.up();
+    let cam;
+    for (let i = 0; i < 50 && !cam; i++) {
+      cam = new URL(page.url()).searchParams.get("cam");
+      if (!cam) await new Promise((ok) => setTimeout(ok, 100));
+    }
+    assert.ok(cam, `the moved camera is in the address bar: ${page.url()}`);
+    const after = await canvas.screenshot();
+    await saveArtifact(`${lesson}-after.png`, after);
+    const diff = pixelDiff(crop(before, view), crop(after, view));
+    assert.ok(diff > 1000, `the 3D picture changed (${diff} pixels differ)`);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+}
