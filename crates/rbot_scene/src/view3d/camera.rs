@@ -198,7 +198,10 @@ impl Default for OrbitCamera {
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp, reason = "clamped values are exact copies of the limits")]
+#[allow(
+    clippy::float_cmp,
+    reason = "clamped values are exact copies of the limits"
+)]
 mod tests {
     use super::*;
 
