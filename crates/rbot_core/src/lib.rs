@@ -34,6 +34,7 @@ pub mod rotation;
 pub mod screw;
 pub mod se3;
 pub mod so3;
+pub mod velocity;
 
 /// The one absolute tolerance for "numerically zero" quantities of order one (lengths in metres,
 /// angles in radians), after the Modern Robotics library's `NearZero`.

@@ -121,4 +121,9 @@ proptest! {
     fn composition_matches_euler((order, angles) in euler_case()) {
         rigid::composition_matches_euler(order, angles).map_err(TestCaseError::fail)?;
     }
+
+    #[test]
+    fn velocity_identities(t0 in transform(), vb in twist(), time in -1.0f64..1.0, p in vector(2.0)) {
+        rigid::velocity_identities(&t0, &vb, time, &p).map_err(TestCaseError::fail)?;
+    }
 }

@@ -96,3 +96,12 @@ fn composition_matches_euler() {
         rigid::composition_matches_euler(order, angles)
     });
 }
+
+#[test]
+fn velocity_identities() {
+    for_samples(110, |rng| {
+        let (t0, vb) = (rng.transform(), rng.twist());
+        let (time, p) = (rng.uniform(-1.0, 1.0), rng.vector(2.0));
+        rigid::velocity_identities(&t0, &vb, time, &p)
+    });
+}

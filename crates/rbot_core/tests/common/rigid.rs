@@ -433,3 +433,68 @@ impl SplitMix64 {
         (order, euler_angles(order, regime, a0, a2, u, v))
     }
 }
+
+/// With `T(t) = T₀ e^{[V_b] t}` and `Ṫ` from central finite differences: `T⁻¹Ṫ` gives `V_b`,
+/// `Ṫ T⁻¹` gives `V_s = Ad_T V_b`, angular velocities match, and a body point moves with
+/// `ṗ = ω_s × p + v_s` (space) `= R (ω_b × p_b + v_b)`.
+pub fn velocity_identities(
+    t0: &Matrix4<f64>,
+    vb: &Vector6<f64>,
+    time: f64,
+    p_body: &Vector3<f64>,
+) -> Result<(), String> {
+    use rbot_core::velocity as vel;
+    let t = vel::motion_with_body_twist(t0, vb, time);
+    let h = 1e-5;
+    let t_dot = (vel::motion_with_body_twist(t0, vb, time + h)
+        - vel::motion_with_body_twist(t0, vb, time - h))
+        / (2.0 * h);
+    let scale = 1.0 + vb.norm() * (1.0 + se3::parts(&t).1.norm());
+    let tol = 1e-7 * scale * scale;
+    let body = vel::body_twist(&t, &t_dot).map_err(|e| e.to_string())?;
+    ensure((body - vb).norm() < tol, || {
+        format!("T⁻¹Ṫ = {body} but V_b = {vb}")
+    })?;
+    let spatial = vel::spatial_twist(&t, &t_dot).map_err(|e| e.to_string())?;
+    let via_ad = vel::spatial_from_body(&t, vb);
+    ensure((spatial - via_ad).norm() < tol, || {
+        format!("ṪT⁻¹ = {spatial} but Ad_T V_b = {via_ad}")
+    })?;
+    ensure(
+        (vel::body_from_spatial(&t, &via_ad) - vb).norm() < 1e-10 * scale,
+        || "Ad⁻¹ Ad ≠ I".to_owned(),
+    )?;
+    let (r, _) = se3::parts(&t);
+    let r_dot = se3::parts(&t_dot).0;
+    let ws = vel::spatial_angular_velocity(&r, &r_dot).map_err(|e| e.to_string())?;
+    let wb = vel::body_angular_velocity(&r, &r_dot).map_err(|e| e.to_string())?;
+    ensure((ws - r * wb).norm() < tol, || "ω_s ≠ R ω_b".to_owned())?;
+    ensure((wb - se3::angular(vb)).norm() < tol, || {
+        "ω_b ≠ angular part of V_b".to_owned()
+    })?;
+    // The exact Ṫ = T[V_b] gives the same twists to rounding.
+    let exact =
+        vel::body_twist(&t, &vel::transform_derivative(&t, vb)).map_err(|e| e.to_string())?;
+    ensure((exact - vb).norm() < 1e-10 * scale, || {
+        "T⁻¹(T[V]) ≠ V".to_owned()
+    })?;
+    let p = |tt: f64| se3::transform_point(&vel::motion_with_body_twist(t0, vb, tt), p_body);
+    let p_dot = (p(time + h) - p(time - h)) / (2.0 * h);
+    let p_s = se3::transform_point(&t, p_body);
+    let from_spatial = vel::point_velocity(&spatial, &p_s);
+    let from_body = vel::point_velocity_from_body(&t, vb, p_body);
+    ensure(
+        (from_spatial - p_dot).norm() < tol * (1.0 + p_body.norm()),
+        || format!("ω_s × p + v_s = {from_spatial} but ṗ = {p_dot}"),
+    )?;
+    ensure(
+        (from_body - p_dot).norm() < tol * (1.0 + p_body.norm()),
+        || format!("R(ω_b × p_b + v_b) = {from_body} but ṗ = {p_dot}"),
+    )?;
+    // The same motion as a constant spatial twist: T₀ e^{[V_b]t} = e^{[Ad_{T₀} V_b] t} T₀.
+    let vs0 = se3::adjoint(t0) * vb;
+    let other = vel::motion_with_spatial_twist(t0, &vs0, time);
+    ensure((other - t).norm() < 1e-9 * scale, || {
+        "T₀e^{[V_b]t} ≠ e^{[Ad V_b]t}T₀".to_owned()
+    })
+}
