@@ -6,10 +6,19 @@
 //! Equation numbers are the notes' own. The texts are shown in the UI, so they avoid combining
 //! accents (egui does not place them): `dθ/dt` rather than θ with a dot.
 
-use nalgebra::{DMatrix, DVector, Matrix2, Matrix3, Vector2};
+use std::f64::consts::PI;
 
+use nalgebra::{DMatrix, DVector, Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector6};
+
+use crate::NEAR_ZERO;
+use crate::angles::wrap_to_pi;
 use crate::kinematics::{planar_fk, planar_jacobian};
 use crate::manipulability::analyze;
+use crate::rotation::{self, EulerOrder, LockedCombination};
+use crate::screw::{ScrewError, Twist};
+use crate::se3;
+use crate::so3::{self, AxisError};
+use crate::velocity::{self, VelocityError};
 
 /// One erratum: where it is, what the notes say, and the correct form.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -224,12 +233,497 @@ pub fn check_ellipsoid(lengths: &[f64], q: &[f64], samples: usize) -> Option<Err
 /// The errata of the section on planar singularities and the manipulability ellipsoid (§4.5).
 pub const SECTION_4_5: [Erratum; 3] = [FK_2R, JACOBIAN_2R, ELLIPSOID];
 
+// ───────────────────────────── Chapter 3: motion of rigid bodies ─────────────────────────────
+
+/// (3.1.1b): the Plücker moment of a screw axis from the screw coordinates.
+pub const PLUCKER_MOMENT: Erratum = Erratum {
+    location: "(3.1.1b)",
+    notes_say: "Q = S4 − pS2",
+    correct: "Q = S5 − pS2 (so that (P, Q, R) = (S4, S5, S6) − p (S1, S2, S3) is the moment q × s)",
+};
+
+/// (3.3.12): the exponential of a twist.
+pub const SE3_EXPONENTIAL: Erratum = Erratum {
+    location: "(3.3.12)",
+    notes_say: "bottom row [0, I]: a block I in the bottom-right corner",
+    correct: "bottom row [0 0 0 1]: the entry 1 of a 4×4 homogeneous matrix",
+};
+
+/// (3.4.2): rotations preserve the inner product.
+pub const INNER_PRODUCT: Erratum = Erratum {
+    location: "(3.4.2)",
+    notes_say: "pᵀq = g(p)ᵀ × g(q)",
+    correct: "pᵀq = g(p)ᵀ g(q) (an inner product, no cross product)",
+};
+
+/// (3.4.29): the product `R_x,θ R_z,ψ`.
+pub const RX_RZ_PRODUCT: Erratum = Erratum {
+    location: "(3.4.29)",
+    notes_say: "R_x,θ R_z,ψ has row 2 = [0, cθ cψ, −sθ]",
+    correct: "row 2 = [cθ sψ, cθ cψ, −sθ]; row 3 = [sθ sψ, sθ cψ, cθ]",
+};
+
+/// (3.4.28), lab: a matrix offered as a rotation.
+pub const LAB_MATRIX: Erratum = Erratum {
+    location: "(3.4.28) lab",
+    notes_say: "R = diag(1, −1, 0) is a rotation",
+    correct: "det R = 0, so R is not in SO(3); diag(1, −1, −1) is a rotation (by π about x)",
+};
+
+/// (3.5.3): Rodrigues' formula written out entry by entry.
+pub const RODRIGUES_ENTRY: Erratum = Erratum {
+    location: "(3.5.3)",
+    notes_say: "entry (1,1) = ω_y² v_θ + c_θ",
+    correct: "entry (1,1) = ω_x² v_θ + c_θ (v_θ = 1 − cos θ)",
+};
+
+/// (3.5.9a): the middle ZYZ angle.
+pub const ZYZ_BETA: Erratum = Erratum {
+    location: "(3.5.9a)",
+    notes_say: "β = atan2(r33, √(1 − r33²))",
+    correct: "β = atan2(√(1 − r33²), r33) (atan2 takes the sine-like argument first)",
+};
+
+/// (3.5.10b,c): the second ZYZ solution.
+pub const ZYZ_SECOND_SOLUTION: Erratum = Erratum {
+    location: "(3.5.10b,c)",
+    notes_say: "α = atan2(−r23/sβ, −r13/sβ), γ = atan2(−r32/sβ, r31/sβ) with sβ < 0",
+    correct: "α = atan2(−r23, −r13), γ = atan2(−r32, r31); or keep the division by sβ < 0 and drop \
+              the minus signs — not both",
+};
+
+/// After homework 11: what the ZYZ singularity leaves determined.
+pub const ZYZ_SINGULARITY: Erratum = Erratum {
+    location: "after HW 11",
+    notes_say: "at the singularity only α + β can be determined",
+    correct: "at β = 0 only α + γ is determined; at β = π only α − γ",
+};
+
+/// (3.6.8): the inverse of a rigid-body motion.
+pub const TRANSFORM_INVERSE: Erratum = Erratum {
+    location: "(3.6.8)",
+    notes_say: "g⁻¹ = (Rᵀp, Rᵀ)",
+    correct: "g⁻¹ = (−Rᵀp, Rᵀ)",
+};
+
+/// (3.7.11), (3.7.12): the body twist.
+pub const BODY_TWIST: Erratum = Erratum {
+    location: "(3.7.11), (3.7.12)",
+    notes_say: "ω_b from ṘRᵀ; v_b = Rᵀ p ṗ in (3.7.11), −Ṙᵀṗ in (3.7.12); ω_b = (RᵀR)^∨",
+    correct: "[ω_b] = RᵀṘ, v_b = Rᵀṗ",
+};
+
+/// (3.7.13): the adjoint that maps body to spatial twists.
+pub const ADJOINT_BLOCKS: Erratum = Erratum {
+    location: "(3.7.13)",
+    notes_say: "[[−Ṙ, [p]R], [0, R]] in (v, ω) order",
+    correct: "[[R, [p]R], [0, R]] in (v, ω) order; in the app's [ω; v] order Ad = [[R, 0], [[p]R, R]]",
+};
+
+/// The errata of chapter 3 (motion of rigid bodies), in the order of the notes.
+pub const CHAPTER_3: [Erratum; 12] = [
+    PLUCKER_MOMENT,
+    SE3_EXPONENTIAL,
+    INNER_PRODUCT,
+    LAB_MATRIX,
+    RX_RZ_PRODUCT,
+    RODRIGUES_ENTRY,
+    ZYZ_BETA,
+    ZYZ_SECOND_SOLUTION,
+    ZYZ_SINGULARITY,
+    TRANSFORM_INVERSE,
+    BODY_TWIST,
+    ADJOINT_BLOCKS,
+];
+
+/// Checks [`PLUCKER_MOMENT`] for the unit screw through `q` along `s` with pitch `h`
+/// ([`Twist::from_axis`]): the moment `(P, Q, R)` read from the screw coordinates, as printed and as
+/// corrected, against `q × ŝ`; deviations are Euclidean norms.
+///
+/// # Errors
+/// [`ScrewError`] for a zero or non-finite `s`, or non-finite `q`, `h`.
+pub fn check_plucker_moment(
+    q: &Vector3<f64>,
+    s: &Vector3<f64>,
+    h: f64,
+) -> Result<ErratumCheck, ScrewError> {
+    let screw = Twist::from_axis(q, s, h)?;
+    let c = screw.0;
+    let reference = q.cross(&s.normalize());
+    let notes = Vector3::new(c[3] - h * c[0], c[3] - h * c[1], c[5] - h * c[2]);
+    let corrected = Vector3::new(c[3] - h * c[0], c[4] - h * c[1], c[5] - h * c[2]);
+    Ok(ErratumCheck {
+        erratum: PLUCKER_MOMENT,
+        what: "moment of the axis from the screw coordinates against q × s",
+        notes_deviation: (notes - reference).norm(),
+        corrected_deviation: (corrected - reference).norm(),
+    })
+}
+
+/// `e^A` by scaling and squaring a 24-term Taylor series — a reference independent of the closed
+/// forms.
+fn series_exp4(a: &Matrix4<f64>) -> Matrix4<f64> {
+    let mut squarings = 0;
+    let mut scaled = *a;
+    while scaled.norm() > 0.5 && squarings < 64 {
+        scaled /= 2.0;
+        squarings += 1;
+    }
+    let mut term = Matrix4::identity();
+    let mut sum = term;
+    for k in 1..24 {
+        term = term * scaled / f64::from(k);
+        sum += term;
+    }
+    for _ in 0..squarings {
+        sum = sum * sum;
+    }
+    sum
+}
+
+/// Checks [`SE3_EXPONENTIAL`] for the twist `(ω, v)` (unit `ω = omega/‖omega‖`) and angle `theta`.
+///
+/// The notes' matrix has a 3 × 3 block `I` under a 3 × 1 column: it is not a matrix at all, let alone
+/// a 4 × 4 one that can multiply `(p, 1)`, so its deviation is `∞` (the erratum is structural). The
+/// corrected form `[[e^{[ω]θ}, (I − e^{[ω]θ})(ω × v) + ωωᵀvθ], [0 0 0 1]]` (the notes' entries with a
+/// single 1) and [`se3::exp`] are compared against the matrix exponential of `[ξ]θ` by scaling and
+/// squaring its power series; the corrected deviation is the larger Frobenius norm.
+///
+/// # Errors
+/// [`AxisError`] for a zero or non-finite `omega`.
+pub fn check_se3_exponential(
+    omega: &Vector3<f64>,
+    v: &Vector3<f64>,
+    theta: f64,
+) -> Result<ErratumCheck, AxisError> {
+    let w = so3::unit_axis(omega)?;
+    let twist = se3::stack(&w, v);
+    let reference = series_exp4(&(se3::hat(&twist) * theta));
+    let r = so3::exp(&(w * theta));
+    let p = (Matrix3::identity() - r) * w.cross(v) + w * w.dot(v) * theta;
+    let closed = se3::from_parts(&r, &p);
+    let ours = se3::exp(&(twist * theta));
+    Ok(ErratumCheck {
+        erratum: SE3_EXPONENTIAL,
+        what: "closed-form exponential against the power series of [ξ]θ (a block I is not 4×4)",
+        notes_deviation: f64::INFINITY,
+        corrected_deviation: (closed - reference).norm().max((ours - reference).norm()),
+    })
+}
+
+/// Checks [`INNER_PRODUCT`] for the rotation `e^{[ωθ]}` and vectors `p`, `q`: the reference is
+/// `pᵀq`; the corrected form `(Rp)ᵀ(Rq)`. The notes' `(Rp) × (Rq)` is a vector, not a number; its
+/// deviation is that of its length from `|pᵀq|` (they coincide only when `p` and `q` are at 45° or
+/// 135°, or one is zero).
+pub fn check_inner_product(
+    omega_theta: &Vector3<f64>,
+    p: &Vector3<f64>,
+    q: &Vector3<f64>,
+) -> ErratumCheck {
+    let r = so3::exp(omega_theta);
+    let reference = p.dot(q);
+    let (gp, gq) = (r * p, r * q);
+    ErratumCheck {
+        erratum: INNER_PRODUCT,
+        what: "inner product after a rotation against pᵀq",
+        notes_deviation: (gp.cross(&gq).norm() - reference.abs()).abs(),
+        corrected_deviation: (gp.dot(&gq) - reference).abs(),
+    }
+}
+
+/// `R_x,θ R_z,ψ` as printed in (3.4.29).
+pub fn notes_rx_rz(theta: f64, psi: f64) -> Matrix3<f64> {
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = psi.sin_cos();
+    Matrix3::new(cp, -sp, 0.0, 0.0, ct * cp, -st, st * sp, st * cp, ct)
+}
+
+/// Checks [`RX_RZ_PRODUCT`]: the printed and the corrected product against `Rx(θ)·Rz(ψ)` multiplied
+/// out by [`rotation::rx`] and [`rotation::rz`]; Frobenius deviations.
+pub fn check_rx_rz(theta: f64, psi: f64) -> ErratumCheck {
+    let reference = rotation::rx(theta) * rotation::rz(psi);
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = psi.sin_cos();
+    let corrected = Matrix3::new(cp, -sp, 0.0, ct * sp, ct * cp, -st, st * sp, st * cp, ct);
+    ErratumCheck {
+        erratum: RX_RZ_PRODUCT,
+        what: "printed product against Rx(θ)·Rz(ψ) multiplied out",
+        notes_deviation: (notes_rx_rz(theta, psi) - reference).norm(),
+        corrected_deviation: (corrected - reference).norm(),
+    }
+}
+
+/// The notes' lab matrix (3.4.28), `diag(1, −1, 0)`.
+pub fn notes_lab_matrix() -> Matrix3<f64> {
+    Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, 0.0))
+}
+
+/// Checks [`LAB_MATRIX`]: the deviation of a matrix from the rotation conditions is
+/// `‖RᵀR − I‖_F + |det R − 1|`; it is 2 for the notes' `diag(1, −1, 0)` (which
+/// [`so3::check_rotation`] rejects as [`so3::NotRotation::Singular`]) and 0 for `diag(1, −1, −1)`.
+pub fn check_lab_matrix() -> ErratumCheck {
+    let conditions = |m: &Matrix3<f64>| {
+        (m.transpose() * m - Matrix3::identity()).norm() + (m.determinant() - 1.0).abs()
+    };
+    ErratumCheck {
+        erratum: LAB_MATRIX,
+        what: "RᵀR = I and det R = 1",
+        notes_deviation: conditions(&notes_lab_matrix()),
+        corrected_deviation: conditions(&Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, -1.0))),
+    }
+}
+
+/// Rodrigues' matrix as printed in (3.5.3) for a unit axis `w` (entry (1,1) uses `ω_y²`).
+pub fn notes_rodrigues(w: &Vector3<f64>, theta: f64) -> Matrix3<f64> {
+    let mut m = rodrigues_entries(w, theta);
+    let v = 1.0 - theta.cos();
+    m[(0, 0)] = w.y * w.y * v + theta.cos();
+    m
+}
+
+/// Rodrigues' matrix written entry by entry, corrected.
+fn rodrigues_entries(w: &Vector3<f64>, theta: f64) -> Matrix3<f64> {
+    let (s, c) = theta.sin_cos();
+    let v = 1.0 - c;
+    let (x, y, z) = (w.x, w.y, w.z);
+    Matrix3::new(
+        x * x * v + c,
+        x * y * v - z * s,
+        x * z * v + y * s,
+        x * y * v + z * s,
+        y * y * v + c,
+        y * z * v - x * s,
+        x * z * v - y * s,
+        y * z * v + x * s,
+        z * z * v + c,
+    )
+}
+
+/// Checks [`RODRIGUES_ENTRY`]: the printed and the corrected entry-by-entry matrices (unit
+/// `ω = axis/‖axis‖`) against the partial sum of 64 terms of the exponential series
+/// ([`so3::exp_series_partial_sums`]); Frobenius deviations. The two agree when `ω_x² = ω_y²`.
+///
+/// # Errors
+/// [`AxisError`] for a zero or non-finite axis.
+pub fn check_rodrigues_entry(axis: &Vector3<f64>, theta: f64) -> Result<ErratumCheck, AxisError> {
+    let w = so3::unit_axis(axis)?;
+    let series = so3::exp_series_partial_sums(&w, theta, so3::MAX_SERIES_TERMS);
+    let reference = series[series.len() - 1];
+    Ok(ErratumCheck {
+        erratum: RODRIGUES_ENTRY,
+        what: "entry-by-entry Rodrigues matrix against the exponential series",
+        notes_deviation: (notes_rodrigues(&w, theta) - reference).norm(),
+        corrected_deviation: (rodrigues_entries(&w, theta) - reference).norm(),
+    })
+}
+
+/// ZYZ angles `(α, γ)` from `R` by (3.5.9b,c) for a given `β` (dividing by `sin β`).
+fn zyz_outer_angles(r: &Matrix3<f64>, beta: f64) -> (f64, f64) {
+    let sb = beta.sin();
+    let alpha = (r[(1, 2)] / sb).atan2(r[(0, 2)] / sb);
+    let gamma = (r[(2, 1)] / sb).atan2(-r[(2, 0)] / sb);
+    (alpha, gamma)
+}
+
+/// Checks [`ZYZ_BETA`] at `R = Rz(α) Ry(β) Rz(γ)`: `β` from the printed and the corrected (3.5.9a),
+/// then `α`, `γ` from (3.5.9b,c); the deviation is the Frobenius distance of the rebuilt matrix from
+/// `R`. `None` within `1e-6` of the singularity (`sin β ≈ 0`, where (3.5.9b,c) divide by zero). The
+/// two forms coincide at `β = π/4`, where `atan2(c, s) = atan2(s, c)`.
+pub fn check_zyz_beta(alpha: f64, beta: f64, gamma: f64) -> Option<ErratumCheck> {
+    let r = rotation::euler_to_matrix(EulerOrder::Zyz, [alpha, beta, gamma]);
+    let r33 = r[(2, 2)];
+    let root = (1.0 - r33 * r33).max(0.0).sqrt();
+    if root < NEAR_ZERO {
+        return None;
+    }
+    let rebuild = |b: f64| {
+        let (a, g) = zyz_outer_angles(&r, b);
+        (rotation::euler_to_matrix(EulerOrder::Zyz, [a, b, g]) - r).norm()
+    };
+    Some(ErratumCheck {
+        erratum: ZYZ_BETA,
+        what: "ZYZ angles from (3.5.9) rebuilt into a matrix, against R",
+        notes_deviation: rebuild(r33.atan2(root)),
+        corrected_deviation: rebuild(root.atan2(r33)),
+    })
+}
+
+/// Checks [`ZYZ_SECOND_SOLUTION`] at `R = Rz(α) Ry(β) Rz(γ)`: with `β' = atan2(−√(1 − r33²), r33)`
+/// (`sin β' < 0`), `α`, `γ` as printed in (3.5.10b,c) and as corrected; deviations as in
+/// [`check_zyz_beta`]. `None` near the singularity.
+pub fn check_zyz_second_solution(alpha: f64, beta: f64, gamma: f64) -> Option<ErratumCheck> {
+    let r = rotation::euler_to_matrix(EulerOrder::Zyz, [alpha, beta, gamma]);
+    let r33 = r[(2, 2)];
+    let root = (1.0 - r33 * r33).max(0.0).sqrt();
+    if root < NEAR_ZERO {
+        return None;
+    }
+    let b = (-root).atan2(r33);
+    let sb = b.sin();
+    let notes = [
+        (-r[(1, 2)] / sb).atan2(-r[(0, 2)] / sb),
+        b,
+        (-r[(2, 1)] / sb).atan2(r[(2, 0)] / sb),
+    ];
+    let corrected = [
+        (-r[(1, 2)]).atan2(-r[(0, 2)]),
+        b,
+        (-r[(2, 1)]).atan2(r[(2, 0)]),
+    ];
+    let off = |a: [f64; 3]| (rotation::euler_to_matrix(EulerOrder::Zyz, a) - r).norm();
+    Some(ErratumCheck {
+        erratum: ZYZ_SECOND_SOLUTION,
+        what: "second ZYZ solution (sin β < 0) rebuilt into a matrix, against R",
+        notes_deviation: off(notes),
+        corrected_deviation: off(corrected),
+    })
+}
+
+/// Checks [`ZYZ_SINGULARITY`] at `β = 0` and `β = π` for `R = Rz(α) Ry(β) Rz(γ)`.
+///
+/// The notes' claim (only `α + β` determined; with `β` fixed, `α` is then fixed and `γ` free) is
+/// tested by moving `γ` by `shift`; the correction by moving `α` and `γ` by `±shift` so that
+/// `α + γ` (at `β = 0`) or `α − γ` (at `β = π`) stays fixed. Deviations are the larger Frobenius
+/// distance from `R` over both singular `β`. The corrected deviation also includes how far
+/// [`rotation::matrix_to_euler`]'s reported combination is from `α + γ` or `α − γ` (wrapped), so a
+/// lesson shows the implementation agrees. A `shift` that is a multiple of 2π leaves every matrix
+/// unchanged and confirms nothing.
+pub fn check_zyz_singularity(alpha: f64, gamma: f64, shift: f64) -> ErratumCheck {
+    let zyz = |a: f64, b: f64, g: f64| rotation::euler_to_matrix(EulerOrder::Zyz, [a, b, g]);
+    let mut notes: f64 = 0.0;
+    let mut corrected: f64 = 0.0;
+    for (beta, sign, combination) in [
+        (0.0, -1.0, LockedCombination::Sum),
+        (PI, 1.0, LockedCombination::Difference),
+    ] {
+        let r = zyz(alpha, beta, gamma);
+        notes = notes.max((zyz(alpha, beta, gamma + shift) - r).norm());
+        corrected = corrected.max((zyz(alpha + shift, beta, gamma + sign * shift) - r).norm());
+        let expected = if beta == 0.0 {
+            alpha + gamma
+        } else {
+            alpha - gamma
+        };
+        let reported = rotation::matrix_to_euler(EulerOrder::Zyz, &r)
+            .gimbal_lock()
+            .filter(|l| l.combination == combination)
+            .map_or(f64::INFINITY, |l| wrap_to_pi(l.value - expected).abs());
+        corrected = corrected.max(reported);
+    }
+    ErratumCheck {
+        erratum: ZYZ_SINGULARITY,
+        what: "members of the one-parameter family of ZYZ angles at β = 0 and β = π, against R",
+        notes_deviation: notes,
+        corrected_deviation: corrected,
+    }
+}
+
+/// Checks [`TRANSFORM_INVERSE`] for `T = [[e^{[ωθ]}, p], [0, 1]]`: `‖T g⁻¹ − I‖_F` for the printed
+/// and the corrected inverse ([`se3::inverse`]). The notes' form is right only for `p = 0`.
+pub fn check_transform_inverse(omega_theta: &Vector3<f64>, p: &Vector3<f64>) -> ErratumCheck {
+    let r = so3::exp(omega_theta);
+    let t = se3::from_parts(&r, p);
+    let notes = se3::from_parts(&r.transpose(), &(r.transpose() * p));
+    ErratumCheck {
+        erratum: TRANSFORM_INVERSE,
+        what: "T times the inverse against I",
+        notes_deviation: (t * notes - Matrix4::identity()).norm(),
+        corrected_deviation: (t * se3::inverse(&t) - Matrix4::identity()).norm(),
+    }
+}
+
+/// The pose `T = T₀ e^{[V_b] t}` and its derivative `Ṫ = T [V_b]` under a constant body twist.
+fn moving_pose(t0: &Matrix4<f64>, vb: &Vector6<f64>, time: f64) -> (Matrix4<f64>, Matrix4<f64>) {
+    let t = velocity::motion_with_body_twist(t0, vb, time);
+    (t, velocity::transform_derivative(&t, vb))
+}
+
+/// Checks [`BODY_TWIST`] on the motion `T(t) = T₀ e^{[V_b] t}`, whose body twist is `V_b` by
+/// construction (the reference). The notes' twist is `ω = (Ṙ Rᵀ)^∨` (3.7.11) with `v = −Ṙᵀ ṗ`
+/// (3.7.12) — the printed "Rᵀ p ṗ" multiplies two columns and has no value; the corrected one is
+/// [`velocity::body_twist`] (`[ω_b] = RᵀṘ`, `v_b = Rᵀṗ`). Euclidean deviations of the 6-vectors.
+///
+/// # Errors
+/// [`VelocityError`] when `t0` is not a rigid-body transform.
+pub fn check_body_twist(
+    t0: &Matrix4<f64>,
+    vb: &Vector6<f64>,
+    time: f64,
+) -> Result<ErratumCheck, VelocityError> {
+    let (t, t_dot) = moving_pose(t0, vb, time);
+    let (r, _) = se3::parts(&t);
+    let (r_dot, p_dot) = se3::parts(&t_dot);
+    let notes = se3::stack(
+        &so3::vee_of_skew_part(&(r_dot * r.transpose())),
+        &(-(r_dot.transpose() * p_dot)),
+    );
+    let corrected = velocity::body_twist(&t, &t_dot)?;
+    Ok(ErratumCheck {
+        erratum: BODY_TWIST,
+        what: "body twist from (R, p) and their derivatives, against the twist of the motion",
+        notes_deviation: (notes - vb).norm(),
+        corrected_deviation: (corrected - vb).norm(),
+    })
+}
+
+/// Checks [`ADJOINT_BLOCKS`] on the motion `T(t) = T₀ e^{[V_b] t}`: the reference spatial twist is
+/// `(Ṫ T⁻¹)^∨`; the notes' map `(v_s, ω_s) = [[−Ṙ, [p]R], [0, R]] (v_b, ω_b)` and the corrected
+/// `Ad_T V_b` ([`se3::adjoint`]) are compared with it in `[ω; v]` order (Euclidean deviations).
+pub fn check_adjoint_blocks(t0: &Matrix4<f64>, vb: &Vector6<f64>, time: f64) -> ErratumCheck {
+    let (t, t_dot) = moving_pose(t0, vb, time);
+    let reference = se3::vee(&(t_dot * se3::inverse(&t)));
+    let (r, p) = se3::parts(&t);
+    let r_dot = se3::parts(&t_dot).0;
+    let (wb, vb_lin) = (se3::angular(vb), se3::linear(vb));
+    let notes_v = -(r_dot * vb_lin) + so3::hat(&p) * r * wb;
+    let notes = se3::stack(&(r * wb), &notes_v);
+    ErratumCheck {
+        erratum: ADJOINT_BLOCKS,
+        what: "body twist mapped to the spatial frame, against (dT/dt T⁻¹)^∨",
+        notes_deviation: (notes - reference).norm(),
+        corrected_deviation: (se3::adjoint(&t) * vb - reference).norm(),
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn every_chapter_3_erratum_is_confirmed_at_a_generic_configuration() {
+        let (q, s) = (Vector3::new(1.0, -2.0, 0.5), Vector3::new(0.3, 0.4, 1.0));
+        let w = Vector3::new(0.4, -0.9, 0.2);
+        let t0 = se3::from_parts(
+            &so3::exp(&Vector3::new(0.3, 1.1, -0.4)),
+            &Vector3::new(1.0, 2.0, -1.5),
+        );
+        let vb = Vector6::new(0.2, -0.7, 0.5, 1.0, 0.3, -0.8);
+        let checks = [
+            check_plucker_moment(&q, &s, 0.7).unwrap(),
+            check_se3_exponential(&w, &Vector3::new(1.0, 0.5, -2.0), 2.3).unwrap(),
+            check_inner_product(&w, &q, &s),
+            check_lab_matrix(),
+            check_rx_rz(0.7, -1.2),
+            check_rodrigues_entry(&w, 1.9).unwrap(),
+            check_zyz_beta(0.4, 1.2, -0.8).unwrap(),
+            check_zyz_second_solution(0.4, 1.2, -0.8).unwrap(),
+            check_zyz_singularity(0.4, -0.8, 0.6),
+            check_transform_inverse(&w, &q),
+            check_body_twist(&t0, &vb, 0.7).unwrap(),
+            check_adjoint_blocks(&t0, &vb, 0.7),
+        ];
+        for (check, erratum) in checks.iter().zip(CHAPTER_3) {
+            assert_eq!(check.erratum, erratum);
+            assert!(check.confirms(1e-9), "{check:?}");
+        }
+        // Where the forms coincide, the check says so instead of confirming.
+        assert!(!check_zyz_beta(0.4, PI / 4.0, -0.8).unwrap().confirms(1e-9));
+        assert!(check_zyz_beta(0.4, 0.0, 0.1).is_none());
+        assert!(check_plucker_moment(&q, &Vector3::zeros(), 0.0).is_err());
+    }
 
     #[test]
     fn the_notes_fk_is_wrong_and_ours_is_right() {

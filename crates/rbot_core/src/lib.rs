@@ -19,6 +19,19 @@
 //!   are reported (an `Err`, or `NaN` where the signature is a plain number), never hidden.
 //!
 //! ## Modules
+//! - [`so3`]: rotations — hat/vee, Rodrigues' exponential, the logarithm (with its branches near 0
+//!   and π), projection onto SO(3), distance, and a validator saying why a matrix is not a rotation;
+//!   lesson helpers (partial sums of the exponential series, Rodrigues' terms, log details).
+//! - [`se3`]: rigid-body transforms — hat/vee, exponential and logarithm, inverse, the adjoints
+//!   `Ad_T` and `ad_V`, points (w = 1) versus vectors (w = 0), projection, distance, validator.
+//! - [`rotation`]: elementary rotations, axis–angle, Euler angles in all twelve intrinsic orders
+//!   with their gimbal locks, unit quaternions (±q), composition about fixed or current axes.
+//! - [`screw`]: twists `[ω; v]` and wrenches `[m; f]` as types, pitch (finite or infinite),
+//!   magnitude, Plücker axis, unit screws, screw motions, the reciprocal product.
+//! - [`velocity`]: spatial and body angular velocities and twists, `V_s = Ad_T V_b`, velocities of
+//!   points, motion under a constant twist.
+//! - [`mr`]: the Modern Robotics library's chapter-3 functions under their book names (as doc
+//!   aliases), as thin wrappers over the modules above.
 //! - [`kinematics`]: planar forward kinematics and Jacobians.
 //! - [`manipulability`]: singular values, Yoshikawa's measure, condition number, isotropy, velocity and
 //!   force ellipsoids.

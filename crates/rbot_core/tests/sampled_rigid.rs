@@ -105,3 +105,43 @@ fn velocity_identities() {
         rigid::velocity_identities(&t0, &vb, time, &p)
     });
 }
+
+/// Every chapter-3 correction holds on random inputs (the notes' forms may coincide by chance, so
+/// only the corrected side is asserted here; the unit tests confirm each erratum).
+#[test]
+fn chapter_3_corrections_hold() {
+    use rbot_core::errata;
+    for_samples(111, |rng| {
+        let (q, s, w) = (
+            rng.vector(2.0),
+            rng.unit_vector(),
+            rng.unit_vector() * rng.uniform(0.0, 3.0),
+        );
+        let (t0, vb) = (rng.transform(), rng.twist());
+        let (a, b, g) = (
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(0.1, 3.0),
+            rng.uniform(-3.0, 3.0),
+        );
+        let checks = [
+            errata::check_plucker_moment(&q, &s, rng.uniform(-2.0, 2.0))
+                .map_err(|e| e.to_string())?,
+            errata::check_se3_exponential(&s, &q, rng.uniform(-3.0, 3.0))
+                .map_err(|e| e.to_string())?,
+            errata::check_inner_product(&w, &q, &s),
+            errata::check_rx_rz(a, g),
+            errata::check_rodrigues_entry(&s, b).map_err(|e| e.to_string())?,
+            errata::check_zyz_beta(a, b, g).ok_or("β singular")?,
+            errata::check_zyz_second_solution(a, b, g).ok_or("β singular")?,
+            errata::check_zyz_singularity(a, g, rng.uniform(-3.0, 3.0)),
+            errata::check_transform_inverse(&w, &q),
+            errata::check_body_twist(&t0, &vb, rng.uniform(-1.0, 1.0))
+                .map_err(|e| e.to_string())?,
+            errata::check_adjoint_blocks(&t0, &vb, rng.uniform(-1.0, 1.0)),
+        ];
+        for c in checks {
+            rigid::ensure(c.corrected_deviation < 1e-8, || format!("{c:?}"))?;
+        }
+        Ok(())
+    });
+}
