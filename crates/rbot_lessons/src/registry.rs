@@ -3,10 +3,14 @@
 
 use crate::Lesson;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
+use crate::lessons::screws_and_twists::ScrewsAndTwists;
 
 /// A fresh instance of every lesson, in index order (grouped by chapter in the app).
 pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
-    vec![Box::<ManipulabilityPlanar>::default()]
+    vec![
+        Box::<ManipulabilityPlanar>::default(),
+        Box::<ScrewsAndTwists>::default(),
+    ]
 }
 
 /// A fresh instance of the lesson with this id, if there is one.

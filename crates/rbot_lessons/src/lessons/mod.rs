@@ -1,3 +1,4 @@
 //! One module per lesson.
 
 pub mod manipulability_planar;
+pub mod screws_and_twists;

@@ -1,0 +1,77 @@
+//! Property test of the `Lesson` URL contract for `screws_and_twists`: for any state a URL can
+//! describe, the query the lesson writes reads back without issues and to the same query.
+
+use proptest::prelude::*;
+use rbot_lessons::Lesson as _;
+use rbot_lessons::Query;
+use rbot_lessons::lessons::screws_and_twists::{
+    DIRECTION_LIMIT, DISTANCE_RANGE, PITCH_RANGE, POINT_LIMIT, ScrewsAndTwists, THETA_RANGE_DEG,
+    TIME_RANGE, WRENCH_LIMIT,
+};
+
+fn vec3(limit: f64) -> impl Strategy<Value = String> {
+    prop::array::uniform3(-limit..=limit).prop_map(|v| format!("{},{},{}", v[0], v[1], v[2]))
+}
+
+fn range(r: &std::ops::RangeInclusive<f64>) -> std::ops::RangeInclusive<f64> {
+    *r.start()..=*r.end()
+}
+
+fn state_query() -> impl Strategy<Value = String> {
+    (
+        (
+            vec3(POINT_LIMIT),
+            vec3(DIRECTION_LIMIT),
+            vec3(WRENCH_LIMIT),
+            vec3(WRENCH_LIMIT),
+        ),
+        (
+            range(&PITCH_RANGE),
+            any::<bool>(),
+            range(&THETA_RANGE_DEG),
+            range(&DISTANCE_RANGE),
+            range(&TIME_RANGE),
+        ),
+        0u64..=1_000_000_000,
+        proptest::option::of((
+            -170f64..170.0,
+            -80f64..80.0,
+            0.5f64..50.0,
+            prop::array::uniform3(-50f64..50.0),
+        )),
+    )
+        .prop_map(|((q, s, m, f), (h, inf, theta, d, t), seed, cam)| {
+            let mut out = format!(
+                "q={q}&s={s}&h={h}&inf={}&theta={theta}&d={d}&t={t}&m={m}&f={f}&seed={seed}",
+                u8::from(inf)
+            );
+            if let Some((az, el, dist, target)) = cam {
+                out.push_str(&format!(
+                    "&cam={az},{el},{dist},{},{},{}",
+                    target[0], target[1], target[2]
+                ));
+            }
+            out
+        })
+}
+
+fn apply(query: &str) -> (ScrewsAndTwists, usize) {
+    let (q, mut issues) = Query::parse(query);
+    let mut lesson = ScrewsAndTwists::default();
+    issues.extend(lesson.apply_query(&q));
+    (lesson, issues.len())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 1000, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn written_queries_read_back_to_themselves(query in state_query()) {
+        let (lesson, issues) = apply(&query);
+        prop_assert_eq!(issues, 0, "an in-range URL is accepted: {}", query);
+        let written = rbot_lessons::url_state::encode(&lesson.to_query());
+        let (again, issues) = apply(&written);
+        prop_assert_eq!(issues, 0, "the app reads its own link: {}", written);
+        prop_assert_eq!(rbot_lessons::url_state::encode(&again.to_query()), written);
+    }
+}
