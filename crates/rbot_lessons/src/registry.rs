@@ -3,12 +3,14 @@
 
 use crate::Lesson;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
+use crate::lessons::rodrigues::Rodrigues;
 use crate::lessons::screws_and_twists::ScrewsAndTwists;
 
 /// A fresh instance of every lesson, in index order (grouped by chapter in the app).
 pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::<ManipulabilityPlanar>::default(),
+        Box::<Rodrigues>::default(),
         Box::<ScrewsAndTwists>::default(),
     ]
 }

@@ -1,0 +1,54 @@
+//! Property test of the URL contract for `rodrigues`: for any state a URL can describe (any axis,
+//! including zero, any angle in range, any N, any seed, any camera), the query the lesson writes
+//! reads back without issues and to the same query.
+
+use proptest::prelude::*;
+use rbot_lessons::Lesson as _;
+use rbot_lessons::Query;
+use rbot_lessons::lessons::rodrigues::{ANGLE_RANGE_DEG, AXIS_LIMIT, MAX_TERMS, Rodrigues};
+
+fn state_query() -> impl Strategy<Value = String> {
+    (
+        prop::collection::vec(-AXIS_LIMIT..=AXIS_LIMIT, 3),
+        any::<bool>(),
+        *ANGLE_RANGE_DEG.start()..=*ANGLE_RANGE_DEG.end(),
+        0..=MAX_TERMS,
+        0u64..=1_000_000_000,
+        proptest::option::of((
+            -400.0f64..400.0,
+            -100.0f64..100.0,
+            0.01f64..600.0,
+            prop::collection::vec(-2e3f64..2e3, 3),
+        )),
+    )
+        .prop_map(|(axis, zero, theta, n, seed, cam)| {
+            let axis = if zero { vec![0.0; 3] } else { axis };
+            let list = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
+            let mut s = format!("axis={}&theta={theta}&n={n}&seed={seed}", list(&axis));
+            if let Some((yaw, pitch, d, t)) = cam {
+                s.push_str(&format!("&cam={yaw},{pitch},{d},{}", list(&t)));
+            }
+            s
+        })
+}
+
+fn apply(query: &str) -> (Rodrigues, usize) {
+    let (q, mut issues) = Query::parse(query);
+    let mut lesson = Rodrigues::default();
+    issues.extend(lesson.apply_query(&q));
+    (lesson, issues.len())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 1000, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn written_queries_read_back_to_themselves(query in state_query()) {
+        let (lesson, issues) = apply(&query);
+        prop_assert_eq!(issues, 0, "an in-range URL is accepted: {}", query);
+        let written = rbot_lessons::url_state::encode(&lesson.to_query());
+        let (again, issues) = apply(&written);
+        prop_assert_eq!(issues, 0, "the app reads its own link: {}", written);
+        prop_assert_eq!(rbot_lessons::url_state::encode(&again.to_query()), written);
+    }
+}
