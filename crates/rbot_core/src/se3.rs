@@ -17,6 +17,7 @@ use crate::NEAR_ZERO;
 use crate::so3::{self, NotRotation};
 
 /// The transform `[[R, p], [0, 1]]` (MR's `RpToTrans`).
+#[inline]
 pub fn from_parts(r: &Matrix3<f64>, p: &Vector3<f64>) -> Matrix4<f64> {
     let mut t = Matrix4::identity();
     t.fixed_view_mut::<3, 3>(0, 0).copy_from(r);
@@ -26,6 +27,7 @@ pub fn from_parts(r: &Matrix3<f64>, p: &Vector3<f64>) -> Matrix4<f64> {
 
 /// The rotation block `R` (top-left 3 × 3) and translation `p` (top-right column) of `T` (MR's
 /// `TransToRp`). The bottom row is not read.
+#[inline]
 pub fn parts(t: &Matrix4<f64>) -> (Matrix3<f64>, Vector3<f64>) {
     (
         t.fixed_view::<3, 3>(0, 0).into_owned(),
@@ -34,21 +36,25 @@ pub fn parts(t: &Matrix4<f64>) -> (Matrix3<f64>, Vector3<f64>) {
 }
 
 /// The angular part `ω` (first three entries) of a 6-vector in `[ω; v]` order.
+#[inline]
 pub fn angular(v: &Vector6<f64>) -> Vector3<f64> {
     v.fixed_rows::<3>(0).into_owned()
 }
 
 /// The linear part `v` (last three entries) of a 6-vector in `[ω; v]` order.
+#[inline]
 pub fn linear(v: &Vector6<f64>) -> Vector3<f64> {
     v.fixed_rows::<3>(3).into_owned()
 }
 
 /// The 6-vector `[ω; v]` (angular part first).
+#[inline]
 pub fn stack(omega: &Vector3<f64>, v: &Vector3<f64>) -> Vector6<f64> {
     Vector6::new(omega.x, omega.y, omega.z, v.x, v.y, v.z)
 }
 
 /// `[V] = [[ [ω], v ], [0, 0]] ∈ se(3)` for `V = [ω; v]` (MR's `VecTose3`).
+#[inline]
 pub fn hat(twist: &Vector6<f64>) -> Matrix4<f64> {
     let mut m = Matrix4::zeros();
     m.fixed_view_mut::<3, 3>(0, 0)
@@ -58,6 +64,7 @@ pub fn hat(twist: &Vector6<f64>) -> Matrix4<f64> {
 }
 
 /// `V = [ω; v]` from `[V] = [[ [ω], v ], [0, 0]]` (MR's `se3ToVec`); `ω` is read with [`so3::vee`].
+#[inline]
 pub fn vee(m: &Matrix4<f64>) -> Vector6<f64> {
     let (w, v) = parts(m);
     stack(&so3::vee(&w), &v)
@@ -80,15 +87,18 @@ pub fn vee(m: &Matrix4<f64>) -> Vector6<f64> {
 /// let expected = Matrix4::new(1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 3.0, 0.0, 0.0, 0.0, 1.0);
 /// assert!((rbot_core::se3::exp(&v) - expected).norm() < 1e-14);
 /// ```
+#[inline]
 pub fn exp(s_theta: &Vector6<f64>) -> Matrix4<f64> {
     let phi = angular(s_theta);
     let rho = linear(s_theta);
     let theta = phi.norm();
     let k = so3::hat(&phi);
-    let r = so3::exp(&phi);
-    let g = Matrix3::identity()
-        + k * so3::one_minus_cos_over_sq(theta)
-        + k * k * so3::theta_minus_sin_over_cube(theta);
+    let k2 = k * k;
+    // One evaluation of the coefficients, shared by R = I + a[φ] + b[φ]² (as in so3::exp) and
+    // G = I + b[φ] + c[φ]².
+    let so3::Coefficients { a, b, c } = so3::coefficients(theta);
+    let r = Matrix3::identity() + k * a + k2 * b;
+    let g = Matrix3::identity() + k * b + k2 * c;
     from_parts(&r, &(g * rho))
 }
 
@@ -100,7 +110,8 @@ fn inverse_g_coefficient(theta: f64) -> f64 {
         1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30_240.0 + t2 * t2 * t2 / 1_209_600.0
     } else {
         let half = 0.5 * theta;
-        (1.0 - half * half.cos() / half.sin()) / (theta * theta)
+        let (s, c) = half.sin_cos();
+        (1.0 - half * c / s) / (theta * theta)
     }
 }
 
@@ -118,6 +129,7 @@ fn inverse_g_coefficient(theta: f64) -> f64 {
 /// let v = Vector6::new(0.1, -0.2, 2.9, 1.0, 2.0, -0.5);
 /// assert!((log(&exp(&v)) - v).norm() < 1e-12);
 /// ```
+#[inline]
 pub fn log(t: &Matrix4<f64>) -> Vector6<f64> {
     let (r, p) = parts(t);
     let phi = so3::log(&r);
@@ -129,6 +141,7 @@ pub fn log(t: &Matrix4<f64>) -> Vector6<f64> {
 
 /// The inverse `T⁻¹ = [[Rᵀ, −Rᵀp], [0, 1]]` (MR's `TransInv`; the notes' (3.6.8) without the minus
 /// sign is wrong, see [`crate::errata`]). Uses `R⁻¹ = Rᵀ`, so it is the inverse only for `R ∈ SO(3)`.
+#[inline]
 pub fn inverse(t: &Matrix4<f64>) -> Matrix4<f64> {
     let (r, p) = parts(t);
     let rt = r.transpose();
@@ -137,6 +150,7 @@ pub fn inverse(t: &Matrix4<f64>) -> Matrix4<f64> {
 
 /// The adjoint `Ad_T = [[R, 0], [[p]R, R]]` (6 × 6, for twists in `[ω; v]` order; MR's `Adjoint`):
 /// a twist `V_b` in frame `b` is `V_a = Ad_{T_ab} V_b` in frame `a`.
+#[inline]
 pub fn adjoint(t: &Matrix4<f64>) -> Matrix6<f64> {
     let (r, p) = parts(t);
     let mut ad = Matrix6::zeros();
@@ -149,6 +163,7 @@ pub fn adjoint(t: &Matrix4<f64>) -> Matrix6<f64> {
 
 /// The small adjoint (Lie bracket) `ad_V = [[ [ω], 0 ], [ [v], [ω] ]]` for `V = [ω; v]` (MR's
 /// `ad`): `ad_{V₁} V₂ = [V₁, V₂]`, the derivative of `Ad`.
+#[inline]
 pub fn small_adjoint(twist: &Vector6<f64>) -> Matrix6<f64> {
     let w = so3::hat(&angular(twist));
     let v = so3::hat(&linear(twist));
@@ -170,11 +185,13 @@ pub fn to_homogeneous_vector(v: &Vector3<f64>) -> Vector4<f64> {
 }
 
 /// The point `T (p, 1) = R p + t`: a point is turned *and* moved.
+#[inline]
 pub fn transform_point(t: &Matrix4<f64>, p: &Vector3<f64>) -> Vector3<f64> {
     (t * to_homogeneous_point(p)).xyz()
 }
 
 /// The vector `T (v, 0) = R v`: a free vector is only turned, the translation does not apply.
+#[inline]
 pub fn transform_vector(t: &Matrix4<f64>, v: &Vector3<f64>) -> Vector3<f64> {
     (t * to_homogeneous_vector(v)).xyz()
 }

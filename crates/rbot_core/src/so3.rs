@@ -10,8 +10,8 @@
 //!
 //! ## Accuracy
 //! Rodrigues' formula `e^{[ω]θ} = I + sin θ [ω] + (1 − cos θ) [ω]²` is evaluated as
-//! `I + (sin θ/θ) [ωθ] + ((1 − cos θ)/θ²) [ωθ]²`, with `sin θ/θ` from its Taylor series for tiny
-//! angles and `(1 − cos θ)/θ² = ½ (sin(θ/2)/(θ/2))²`, which never cancels. There is no cut-off below
+//! `I + (sin θ/θ) [ωθ] + ((1 − cos θ)/θ²) [ωθ]²`, with both coefficients from their Taylor series
+//! for tiny angles and `1 − cos θ = sin²θ/(1 + cos θ)` (no cancellation) otherwise. There is no cut-off below
 //! which a rotation is dropped: a rotation by `1e-7` rad keeps its `1e-7`. The logarithm takes
 //! `θ = atan2(‖ω sin θ‖, cos θ)` from the skew and trace parts (accurate at both ends, unlike
 //! `acos`), uses a series below [`LOG_SERIES_THRESHOLD`], and near `π` (within
@@ -40,31 +40,47 @@ pub const ROTATION_TOLERANCE: f64 = NEAR_ZERO;
 /// Largest number of terms [`exp_series_partial_sums`] computes (a bound on what a user can ask for).
 pub const MAX_SERIES_TERMS: usize = 64;
 
-/// `sin θ/θ`, with the Taylor series `1 − θ²/6 + θ⁴/120` below [`SERIES_THRESHOLD`] (and `1` at `0`).
-pub(crate) fn sinc(theta: f64) -> f64 {
-    if theta.abs() < SERIES_THRESHOLD {
-        let t2 = theta * theta;
-        1.0 - t2 / 6.0 * (1.0 - t2 / 20.0)
-    } else {
-        theta.sin() / theta
-    }
+/// The coefficients of Rodrigues' formula and of `G(θ)` (see [`crate::se3::exp`]), from one
+/// `sin_cos`: `a = sin θ/θ`, `b = (1 − cos θ)/θ²`, `c = (θ − sin θ)/θ³`.
+///
+/// Below [`SERIES_THRESHOLD`] `a` and `b` come from their Taylor series (`1 − θ²/6 + θ⁴/120`,
+/// `1/2 − θ²/24 + θ⁴/720`); above it `1 − cos θ` is computed as `sin²θ/(1 + cos θ)` while
+/// `cos θ > 0`, which does not cancel. `c` uses its series
+/// `1/6 − θ²/120 + θ⁴/5040 − θ⁶/362880 + θ⁸/39916800` below `θ = 0.1`, where the direct form would
+/// lose digits. At `θ = 0`: `(1, 1/2, 1/6)`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Coefficients {
+    pub a: f64,
+    pub b: f64,
+    pub c: f64,
 }
 
-/// `(1 − cos θ)/θ² = ½ (sin(θ/2)/(θ/2))²`, free of cancellation for every θ (and `½` at `0`).
-pub(crate) fn one_minus_cos_over_sq(theta: f64) -> f64 {
-    let s = sinc(0.5 * theta);
-    0.5 * s * s
-}
-
-/// `(θ − sin θ)/θ³`, with its Taylor series `1/6 − θ²/120 + θ⁴/5040 − θ⁶/362880 + θ⁸/39916800` below
-/// `θ = 0.1` (where the direct form would lose digits to cancellation); `1/6` at `0`.
-pub(crate) fn theta_minus_sin_over_cube(theta: f64) -> f64 {
-    if theta.abs() < 0.1 {
-        let t2 = theta * theta;
+#[inline]
+pub(crate) fn coefficients(theta: f64) -> Coefficients {
+    let t2 = theta * theta;
+    let c = if theta.abs() < 0.1 {
         1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362_880.0
             + t2 * t2 * t2 * t2 / 39_916_800.0
     } else {
-        (theta - theta.sin()) / (theta * theta * theta)
+        (theta - theta.sin()) / (theta * t2)
+    };
+    if theta.abs() < SERIES_THRESHOLD {
+        return Coefficients {
+            a: 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0),
+            b: 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0),
+            c,
+        };
+    }
+    let (s, co) = theta.sin_cos();
+    let one_minus_cos = if co > 0.0 {
+        s * s / (1.0 + co)
+    } else {
+        1.0 - co
+    };
+    Coefficients {
+        a: s / theta,
+        b: one_minus_cos / t2,
+        c,
     }
 }
 
@@ -77,6 +93,7 @@ pub(crate) fn theta_minus_sin_over_cube(theta: f64) -> f64 {
 /// let p = Vector3::new(-1.0, 0.5, 4.0);
 /// assert!((rbot_core::so3::hat(&w) * p - w.cross(&p)).norm() < 1e-15);
 /// ```
+#[inline]
 pub fn hat(omega: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(
         0.0, -omega.z, omega.y, //
@@ -88,12 +105,14 @@ pub fn hat(omega: &Vector3<f64>) -> Matrix3<f64> {
 /// The vector of a skew-symmetric matrix ("vee", MR's `so3ToVec`): `(m₃₂, m₁₃, m₂₁)` (1-based
 /// entries), the inverse of [`hat`]. The other three entries are not read, exactly as in the book;
 /// use [`vee_of_skew_part`] for a matrix that is only approximately skew.
+#[inline]
 pub fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
     Vector3::new(m[(2, 1)], m[(0, 2)], m[(1, 0)])
 }
 
 /// The vector of the skew-symmetric part `(M − Mᵀ)/2` of any matrix:
 /// `½ (m₃₂ − m₂₃, m₁₃ − m₃₁, m₂₁ − m₁₂)`. For a rotation `R = e^{[ω]θ}` this is `ω sin θ`.
+#[inline]
 pub fn vee_of_skew_part(m: &Matrix3<f64>) -> Vector3<f64> {
     0.5 * Vector3::new(
         m[(2, 1)] - m[(1, 2)],
@@ -117,10 +136,12 @@ pub fn vee_of_skew_part(m: &Matrix3<f64>) -> Vector3<f64> {
 /// let expected = Matrix3::new(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
 /// assert!((r - expected).norm() < 1e-15);
 /// ```
+#[inline]
 pub fn exp(omega_theta: &Vector3<f64>) -> Matrix3<f64> {
     let theta = omega_theta.norm();
     let k = hat(omega_theta);
-    Matrix3::identity() + k * sinc(theta) + k * k * one_minus_cos_over_sq(theta)
+    let Coefficients { a, b, .. } = coefficients(theta);
+    Matrix3::identity() + k * a + k * k * b
 }
 
 /// Which formula [`log`] used.
@@ -243,6 +264,7 @@ pub fn log_details(r: &Matrix3<f64>) -> LogDetails {
 /// let w = Vector3::new(0.3, -1.2, 0.4);
 /// assert!((log(&exp(&w)) - w).norm() < 1e-14);
 /// ```
+#[inline]
 pub fn log(r: &Matrix3<f64>) -> Vector3<f64> {
     log_details(r).omega_theta
 }
@@ -503,18 +525,23 @@ mod tests {
 
     #[test]
     fn series_coefficients_are_continuous_at_their_thresholds() {
-        for f in [sinc, one_minus_cos_over_sq, theta_minus_sin_over_cube] {
-            for t in [SERIES_THRESHOLD, 0.1] {
-                let below = f(t * (1.0 - 1e-12));
-                let above = f(t * (1.0 + 1e-12));
-                assert!(
-                    (below - above).abs() < 1e-12,
-                    "jump at {t}: {below} vs {above}"
-                );
+        for t in [SERIES_THRESHOLD, 0.1] {
+            let below = coefficients(t * (1.0 - 1e-12));
+            let above = coefficients(t * (1.0 + 1e-12));
+            for (x, y) in [(below.a, above.a), (below.b, above.b), (below.c, above.c)] {
+                assert!((x - y).abs() < 1e-12, "jump at {t}: {x} vs {y}");
             }
         }
-        assert_eq!(theta_minus_sin_over_cube(0.0), 1.0 / 6.0);
-        assert_eq!(one_minus_cos_over_sq(0.0), 0.5);
+        let zero = coefficients(0.0);
+        assert_eq!((zero.a, zero.b, zero.c), (1.0, 0.5, 1.0 / 6.0));
+        for t in [1e-3, 0.5, 1.5, 3.0] {
+            let k = coefficients(t);
+            let half = (0.5 * t).sin();
+            assert!(
+                (k.b - 2.0 * half * half / (t * t)).abs() < 1e-15,
+                "b at {t}"
+            );
+        }
     }
 
     #[test]

@@ -1,6 +1,14 @@
 //! The property checks of `common` on seeded random arms: runs natively and, through
 //! `wasm-pack test --headless --chrome`, in a real browser (where proptest is not used).
 
+#![cfg_attr(
+    target_arch = "wasm32",
+    allow(
+        clippy::unwrap_used,
+        clippy::missing_assert_message,
+        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
+    )
+)]
 #![allow(
     clippy::float_cmp,
     reason = "exact zeros and infinities at singularities are the contract under test"

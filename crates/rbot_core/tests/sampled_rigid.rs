@@ -1,6 +1,15 @@
 //! The rigid-body checks of `common::rigid` on seeded samples: runs natively and, through
 //! `wasm-pack test --headless --chrome`, in a real browser (where proptest is not used).
 
+#![cfg_attr(
+    target_arch = "wasm32",
+    allow(
+        clippy::unwrap_used,
+        clippy::missing_assert_message,
+        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
+    )
+)]
+
 mod common;
 
 #[cfg(target_arch = "wasm32")]
