@@ -4,6 +4,7 @@
 use crate::Lesson;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
 use crate::lessons::rodrigues::Rodrigues;
+use crate::lessons::rotation_composition::RotationComposition;
 use crate::lessons::screws_and_twists::ScrewsAndTwists;
 
 /// A fresh instance of every lesson, in index order (grouped by chapter in the app).
@@ -11,6 +12,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::<ManipulabilityPlanar>::default(),
         Box::<Rodrigues>::default(),
+        Box::<RotationComposition>::default(),
         Box::<ScrewsAndTwists>::default(),
     ]
 }

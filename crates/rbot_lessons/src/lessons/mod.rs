@@ -2,4 +2,5 @@
 
 pub mod manipulability_planar;
 pub mod rodrigues;
+pub mod rotation_composition;
 pub mod screws_and_twists;
