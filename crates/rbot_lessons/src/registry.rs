@@ -3,6 +3,7 @@
 
 use crate::Lesson;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
+use crate::lessons::rigid_body_velocity::RigidBodyVelocity;
 use crate::lessons::rodrigues::Rodrigues;
 use crate::lessons::rotation_composition::RotationComposition;
 use crate::lessons::screws_and_twists::ScrewsAndTwists;
@@ -14,6 +15,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         Box::<Rodrigues>::default(),
         Box::<RotationComposition>::default(),
         Box::<ScrewsAndTwists>::default(),
+        Box::<RigidBodyVelocity>::default(),
     ]
 }
 

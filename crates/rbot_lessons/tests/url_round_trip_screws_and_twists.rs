@@ -1,6 +1,8 @@
 //! Property test of the `Lesson` URL contract for `screws_and_twists`: for any state a URL can
 //! describe, the query the lesson writes reads back without issues and to the same query.
 
+use std::fmt::Write as _;
+
 use proptest::prelude::*;
 use rbot_lessons::Lesson as _;
 use rbot_lessons::Query;
@@ -45,11 +47,8 @@ fn state_query() -> impl Strategy<Value = String> {
                 "q={q}&s={s}&h={h}&inf={}&theta={theta}&d={d}&t={t}&m={m}&f={f}&seed={seed}",
                 u8::from(inf)
             );
-            if let Some((az, el, dist, target)) = cam {
-                out.push_str(&format!(
-                    "&cam={az},{el},{dist},{},{},{}",
-                    target[0], target[1], target[2]
-                ));
+            if let Some((az, el, dist, [x, y, z])) = cam {
+                write!(out, "&cam={az},{el},{dist},{x},{y},{z}").expect("writing to a String");
             }
             out
         })

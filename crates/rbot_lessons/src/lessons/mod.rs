@@ -1,6 +1,7 @@
 //! One module per lesson.
 
 pub mod manipulability_planar;
+pub mod rigid_body_velocity;
 pub mod rodrigues;
 pub mod rotation_composition;
 pub mod screws_and_twists;

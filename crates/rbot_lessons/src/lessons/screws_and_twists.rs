@@ -271,6 +271,17 @@ pub fn check_pitch_answer(inst: &Instance, answer: Option<f64>) -> Feedback {
     }
 }
 
+/// A vector written compactly for a prompt: `(1, -2, 0.5)`.
+pub(crate) fn compact(v: &[f64]) -> String {
+    format!(
+        "({})",
+        v.iter()
+            .map(|x| format_number(*x, 3))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
+}
+
 /// Reads a list of numbers separated by commas, semicolons or spaces (brackets allowed).
 pub fn parse_numbers(input: &str) -> Option<Vec<f64>> {
     let cleaned: String = input
@@ -834,8 +845,8 @@ impl ScrewsAndTwists {
         let prompt = format!(
             "An axis passes through q = {} with direction s = {} and pitch h = {}. Type its unit \
              screw S = [ω; v] as six numbers (angular part first).",
-            vector_text(inst.q.as_slice()),
-            vector_text(inst.s.as_slice()),
+            compact(inst.q.as_slice()),
+            compact(inst.s.as_slice()),
             pitch
         );
         list_exercise_ui(ui, "1", &prompt, "S = [ω; v]", &mut self.ex_screw, |text| {
@@ -847,7 +858,7 @@ impl ScrewsAndTwists {
         let prompt = format!(
             "A body moves with the twist V = [ω; v] = {}. What is the pitch of its screw? (Type ∞ or \
              inf for an infinite pitch.)",
-            vector_text(inst.twist.as_slice())
+            compact(inst.twist.as_slice())
         );
         list_exercise_ui(
             ui,
@@ -1071,7 +1082,7 @@ fn perpendicular(d: &Vector3<f64>) -> Vector3<f64> {
 
 /// An exercise answered by typing text (a list of numbers, or a pitch): prompt, text box labelled
 /// `name =`, "Check" button, verdict.
-fn list_exercise_ui(
+pub(crate) fn list_exercise_ui(
     ui: &mut Ui,
     title: &str,
     prompt: &str,
