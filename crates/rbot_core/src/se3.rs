@@ -103,15 +103,16 @@ pub fn exp(s_theta: &Vector6<f64>) -> Matrix4<f64> {
 }
 
 /// `(1 − (θ/2) cot(θ/2))/θ²`, the `[ω]²` coefficient of `G⁻¹`, with its series
-/// `1/12 + θ²/720 + θ⁴/30240 + θ⁶/1209600` below `θ = 0.1`.
-fn inverse_g_coefficient(theta: f64) -> f64 {
+/// `1/12 + θ²/720 + θ⁴/30240 + θ⁶/1209600` below `θ = 0.1`, and otherwise from the `sin θ`, `cos θ`
+/// the logarithm already has (normalised), as `(1 − θ sin θ/(2(1 − cos θ)))/θ²` — finite up to and
+/// including `θ = π`.
+fn inverse_g_coefficient(theta: f64, sin_theta: f64, cos_theta: f64) -> f64 {
     if theta < 0.1 {
         let t2 = theta * theta;
         1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30_240.0 + t2 * t2 * t2 / 1_209_600.0
     } else {
-        let half = 0.5 * theta;
-        let (s, c) = half.sin_cos();
-        (1.0 - half * c / s) / (theta * theta)
+        let h = sin_theta.hypot(cos_theta);
+        (1.0 - theta * sin_theta / (2.0 * (h - cos_theta))) / (theta * theta)
     }
 }
 
@@ -132,10 +133,11 @@ fn inverse_g_coefficient(theta: f64) -> f64 {
 #[inline]
 pub fn log(t: &Matrix4<f64>) -> Vector6<f64> {
     let (r, p) = parts(t);
-    let phi = so3::log(&r);
-    let theta = phi.norm();
+    let d = so3::log_details(&r);
+    let phi = d.omega_theta;
     let k = so3::hat(&phi);
-    let g_inv = Matrix3::identity() - 0.5 * k + k * k * inverse_g_coefficient(theta);
+    let g_inv = Matrix3::identity() - 0.5 * k
+        + k * k * inverse_g_coefficient(d.theta, d.sin_theta, d.cos_theta);
     stack(&phi, &(g_inv * p))
 }
 

@@ -58,17 +58,15 @@ pub(crate) struct Coefficients {
 #[inline]
 pub(crate) fn coefficients(theta: f64) -> Coefficients {
     let t2 = theta * theta;
-    let c = if theta.abs() < 0.1 {
+    let c_series = || {
         1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362_880.0
             + t2 * t2 * t2 * t2 / 39_916_800.0
-    } else {
-        (theta - theta.sin()) / (theta * t2)
     };
     if theta.abs() < SERIES_THRESHOLD {
         return Coefficients {
             a: 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0),
             b: 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0),
-            c,
+            c: c_series(),
         };
     }
     let (s, co) = theta.sin_cos();
@@ -80,7 +78,11 @@ pub(crate) fn coefficients(theta: f64) -> Coefficients {
     Coefficients {
         a: s / theta,
         b: one_minus_cos / t2,
-        c,
+        c: if theta.abs() < 0.1 {
+            c_series()
+        } else {
+            (theta - s) / (theta * t2)
+        },
     }
 }
 
