@@ -2,6 +2,7 @@
 //! the embed loader and the snapshot test (which loops over this list) to pick it up.
 
 use crate::Lesson;
+use crate::lessons::errata::ErrataLesson;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
 use crate::lessons::rigid_body_velocity::RigidBodyVelocity;
 use crate::lessons::rodrigues::Rodrigues;
@@ -16,6 +17,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         Box::<RotationComposition>::default(),
         Box::<ScrewsAndTwists>::default(),
         Box::<RigidBodyVelocity>::default(),
+        Box::<ErrataLesson>::default(),
     ]
 }
 

@@ -42,9 +42,13 @@ pub const CAMERA_KEY: &str = "cam";
 
 /// `cam=` value: azimuth and elevation in degrees, distance, target `x,y,z`.
 pub fn camera_to_param(c: &OrbitCamera) -> String {
+    // The azimuth lives in (−180°, 180°]; one that rounds to −180 is written as 180 so that it reads
+    // back to the same value.
+    let yaw = f64::from(c.yaw).to_degrees();
+    let yaw = if yaw < -179.9995 { 180.0 } else { yaw };
     format_list(
         [
-            f64::from(c.yaw).to_degrees(),
+            yaw,
             f64::from(c.pitch).to_degrees(),
             f64::from(c.distance),
             f64::from(c.target.x),
@@ -223,6 +227,13 @@ mod tests {
         let back = camera_from_param(&camera_to_param(&c)).unwrap();
         assert_eq!(camera_to_param(&back), camera_to_param(&c));
         assert!(camera_from_param("1,2,3").is_err());
+        // An azimuth a hair above −180° is written so that it reads back to itself.
+        let edge = OrbitCamera::new(Vec3::ZERO, 2.0, (-179.9996_f32).to_radians(), 0.2);
+        let written = camera_to_param(&edge);
+        assert_eq!(
+            camera_to_param(&camera_from_param(&written).unwrap()),
+            written
+        );
         assert!(camera_from_param("a,b,c,d,e,f").is_err());
     }
 

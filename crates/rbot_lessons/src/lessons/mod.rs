@@ -1,5 +1,6 @@
 //! One module per lesson.
 
+pub mod errata;
 pub mod manipulability_planar;
 pub mod rigid_body_velocity;
 pub mod rodrigues;

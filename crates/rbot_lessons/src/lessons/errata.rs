@@ -1,0 +1,495 @@
+//! Lesson `errata` (appendix): every known mistake in the course notes, next to the correct form and a
+//! numerical check computed by `rbot_core::errata` — at one random instance shown in full, and over a
+//! batch of random instances, so a student can see that the correction holds everywhere and the
+//! printed form fails.
+//!
+//! URL parameter: `seed=` (whole number, 0 … 10⁹): the random instances checked.
+
+use egui::{RichText, Ui};
+use nalgebra::{Matrix4, Vector3, Vector6};
+use rbot_core::errata::{self, Erratum, ErratumCheck};
+use rbot_core::{se3, so3};
+
+use crate::format;
+use crate::space::{MAX_SEED, SEED_KEY, SplitMix64};
+use crate::url_state::{ParamIssue, Query, parse_number};
+use crate::widgets::{Notice, notice_ui};
+use crate::{Chapter, Lesson};
+
+/// The lesson id (URL slug, snapshot name).
+pub const ID: &str = "errata";
+
+/// Tolerance of the checks: above rounding (≈ 1e-15) and finite differences (≈ 1e-9), far below the
+/// size of a real mistake.
+pub const TOLERANCE: f64 = 1e-6;
+
+/// Random instances per erratum in the batch check.
+pub const BATCH: usize = 200;
+
+/// One random instance of every check's inputs.
+#[derive(Clone, Debug)]
+struct Instance {
+    q: Vector3<f64>,
+    s: Vector3<f64>,
+    h: f64,
+    omega: Vector3<f64>,
+    v: Vector3<f64>,
+    theta: f64,
+    p: Vector3<f64>,
+    p2: Vector3<f64>,
+    euler: [f64; 3],
+    t0: Matrix4<f64>,
+    vb: Vector6<f64>,
+    time: f64,
+    lengths: [f64; 2],
+    joints: [f64; 2],
+    /// A 3R arm (a non-square 2 × 3 Jacobian, where the notes' ellipsoid breaks down).
+    lengths3: [f64; 3],
+    joints3: [f64; 3],
+}
+
+impl Instance {
+    fn draw(rng: &mut SplitMix64) -> Self {
+        let mut vec = |scale: f64| {
+            Vector3::new(
+                rng.range(-scale, scale),
+                rng.range(-scale, scale),
+                rng.range(-scale, scale),
+            )
+        };
+        let q = vec(2.0);
+        let v = vec(1.0);
+        let p = vec(2.0);
+        let p2 = vec(2.0);
+        let lin = vec(1.0);
+        let ang = vec(1.5);
+        let offset = vec(1.0);
+        let s = rng.unit_vector();
+        let omega = rng.unit_vector();
+        let axis0 = rng.unit_vector();
+        let h = rng.range(-1.0, 1.0);
+        let theta = rng.range(0.2, 3.0);
+        let euler = [
+            rng.range(-3.0, 3.0),
+            rng.range(0.2, 2.9),
+            rng.range(-3.0, 3.0),
+        ];
+        let t0 = se3::from_parts(&so3::exp(&(axis0 * rng.range(0.0, 3.0))), &offset);
+        let vb = se3::stack(&ang, &lin);
+        let time = rng.range(0.1, 2.0);
+        let lengths = [rng.range(0.3, 2.0), rng.range(0.3, 2.0)];
+        let joints = [rng.range(-3.0, 3.0), rng.range(0.3, 2.8)];
+        let lengths3 = [
+            rng.range(0.3, 2.0),
+            rng.range(0.3, 2.0),
+            rng.range(0.3, 2.0),
+        ];
+        let joints3 = [
+            rng.range(-3.0, 3.0),
+            rng.range(0.3, 2.8),
+            rng.range(0.3, 2.8),
+        ];
+        Self {
+            q,
+            s,
+            h,
+            omega,
+            v,
+            theta,
+            p,
+            p2,
+            euler,
+            t0,
+            vb,
+            time,
+            lengths,
+            joints,
+            lengths3,
+            joints3,
+        }
+    }
+}
+
+/// The check of one erratum at one instance (`None`: not checkable there, e.g. a singular sample, or
+/// structural only).
+fn check(erratum: &Erratum, i: &Instance) -> Option<ErratumCheck> {
+    let [a, b, g] = i.euler;
+    let [l1, l2] = i.lengths;
+    let [t1, t2] = i.joints;
+    let is = |e: Erratum| *erratum == e;
+    if is(errata::PLUCKER_MOMENT) {
+        errata::check_plucker_moment(&i.q, &i.s, i.h).ok()
+    } else if is(errata::SE3_EXPONENTIAL) {
+        errata::check_se3_exponential(&i.omega, &i.v, i.theta).ok()
+    } else if is(errata::INNER_PRODUCT) {
+        Some(errata::check_inner_product(
+            &(i.omega * i.theta),
+            &i.p,
+            &i.p2,
+        ))
+    } else if is(errata::LAB_MATRIX) {
+        Some(errata::check_lab_matrix())
+    } else if is(errata::RX_RZ_PRODUCT) {
+        Some(errata::check_rx_rz(a, g))
+    } else if is(errata::RODRIGUES_ENTRY) {
+        errata::check_rodrigues_entry(&i.omega, i.theta).ok()
+    } else if is(errata::ZYZ_BETA) {
+        errata::check_zyz_beta(a, b, g)
+    } else if is(errata::ZYZ_SECOND_SOLUTION) {
+        errata::check_zyz_second_solution(a, b, g)
+    } else if is(errata::ZYZ_SINGULARITY) {
+        Some(errata::check_zyz_singularity(a, g, i.theta))
+    } else if is(errata::TRANSFORM_INVERSE) {
+        Some(errata::check_transform_inverse(&(i.omega * i.theta), &i.p))
+    } else if is(errata::BODY_TWIST) {
+        errata::check_body_twist(&i.t0, &i.vb, i.time).ok()
+    } else if is(errata::ADJOINT_BLOCKS) {
+        Some(errata::check_adjoint_blocks(&i.t0, &i.vb, i.time))
+    } else if is(errata::FK_2R) {
+        Some(errata::check_fk_2r(l1, l2, t1, t2))
+    } else if is(errata::JACOBIAN_2R) {
+        Some(errata::check_jacobian_2r(l1, l2, t1, t2, 1.0))
+    } else if is(errata::ELLIPSOID) {
+        errata::check_ellipsoid(&i.lengths3, &i.joints3, 64)
+    } else {
+        None
+    }
+}
+
+/// Every erratum the app checks, chapter by chapter.
+fn all_errata() -> Vec<(&'static str, Erratum)> {
+    errata::CHAPTER_3
+        .iter()
+        .map(|e| ("Chapter 3 · Motion of rigid bodies", *e))
+        .chain(
+            errata::SECTION_4_5
+                .iter()
+                .map(|e| ("Chapter 4 · §4.5 Manipulability", *e)),
+        )
+        .collect()
+}
+
+/// The outcome of one erratum over the batch.
+#[derive(Clone, Debug, PartialEq)]
+struct Tally {
+    /// The corrected form holds and the printed one does not.
+    confirmed: usize,
+    /// Both agree with the reference: the printed form is right by coincidence at that instance.
+    coincidences: usize,
+    checked: usize,
+    worst_corrected: f64,
+    smallest_notes: f64,
+}
+
+impl Tally {
+    /// The corrected form agreed with the reference at every checked instance.
+    fn holds(&self) -> bool {
+        self.confirmed + self.coincidences == self.checked
+    }
+}
+
+fn tally(erratum: &Erratum, seed: u64) -> Tally {
+    let mut rng = SplitMix64::new(seed.wrapping_mul(0x2545_F491_4F6C_DD1D).wrapping_add(17));
+    let mut t = Tally {
+        confirmed: 0,
+        coincidences: 0,
+        checked: 0,
+        worst_corrected: 0.0,
+        smallest_notes: f64::INFINITY,
+    };
+    for _ in 0..BATCH {
+        if let Some(c) = check(erratum, &Instance::draw(&mut rng)) {
+            t.checked += 1;
+            if c.confirms(TOLERANCE) {
+                t.confirmed += 1;
+            } else if c.corrected_deviation <= TOLERANCE {
+                t.coincidences += 1;
+            }
+            t.worst_corrected = t.worst_corrected.max(c.corrected_deviation);
+            t.smallest_notes = t.smallest_notes.min(c.notes_deviation);
+        }
+    }
+    t
+}
+
+/// The errata appendix.
+#[derive(Clone, Debug)]
+pub struct ErrataLesson {
+    seed: u64,
+    tallies: Option<(u64, Vec<Tally>)>,
+}
+
+impl Default for ErrataLesson {
+    fn default() -> Self {
+        Self {
+            seed: 1,
+            tallies: None,
+        }
+    }
+}
+
+impl ErrataLesson {
+    /// The seed of the random instances.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// How many errata have their correction hold at every checkable random instance of the batch,
+    /// and how many errata there are (for tests and the summary line).
+    pub fn summary_counts(&mut self) -> (usize, usize) {
+        let tallies = self.tallies();
+        let all = tallies.len();
+        let ok = tallies
+            .iter()
+            .filter(|t| t.checked > 0 && t.holds())
+            .count();
+        (ok, all)
+    }
+
+    fn tallies(&mut self) -> &[Tally] {
+        let seed = self.seed;
+        if self.tallies.as_ref().is_none_or(|(s, _)| *s != seed) {
+            let t = all_errata().iter().map(|(_, e)| tally(e, seed)).collect();
+            self.tallies = Some((seed, t));
+        }
+        self.tallies.as_ref().map_or(&[], |(_, t)| t.as_slice())
+    }
+}
+
+fn deviation(x: f64) -> String {
+    if x.is_nan() {
+        "NaN (the printed form cannot even be evaluated here)".to_owned()
+    } else {
+        format::number(x, 3)
+    }
+}
+
+/// One erratum: where, what the notes print, the correction, the check at `example` and over the batch.
+fn erratum_card(ui: &mut Ui, erratum: &Erratum, tally: &Tally, example: &Instance) {
+    ui.group(|ui| {
+        ui.set_width(ui.available_width());
+        ui.label(RichText::new(erratum.location).strong());
+        ui.label(format!("The notes print: {}", erratum.notes_say));
+        ui.label(format!("Correct: {}", erratum.correct));
+        match check(erratum, example) {
+            Some(c) => {
+                ui.label(
+                    RichText::new(format!(
+                        "At one random instance — {}: printed form off by {}, \
+                         corrected form off by {}.",
+                        c.what,
+                        deviation(c.notes_deviation),
+                        deviation(c.corrected_deviation)
+                    ))
+                    .weak(),
+                );
+            }
+            None => {
+                ui.label(
+                    RichText::new(
+                        "Not checkable at this instance (it is at or near a singular \
+                         configuration); the batch below skips such instances.",
+                    )
+                    .weak(),
+                );
+            }
+        }
+        let verdict = if tally.checked == 0 {
+            "No checkable instance in this batch.".to_owned()
+        } else {
+            let coincidence = if tally.coincidences > 0 {
+                format!(
+                    " (at {} the printed form happens to agree)",
+                    tally.coincidences
+                )
+            } else {
+                String::new()
+            };
+            format!(
+                "Correction holds at {} of {} random instances; the printed form is \
+                 wrong at {}{coincidence}. Largest deviation of the corrected form {}, \
+                 smallest of the printed form {}.",
+                tally.confirmed + tally.coincidences,
+                tally.checked,
+                tally.confirmed,
+                deviation(tally.worst_corrected),
+                deviation(tally.smallest_notes)
+            )
+        };
+        if tally.checked > 0 && tally.holds() {
+            ui.label(
+                RichText::new(format!("✔ {verdict}")).color(egui::Color32::from_rgb(60, 170, 90)),
+            );
+        } else {
+            notice_ui(ui, Notice::Warning, &verdict);
+        }
+    });
+}
+
+impl Lesson for ErrataLesson {
+    fn id(&self) -> &'static str {
+        ID
+    }
+
+    fn title(&self) -> &'static str {
+        "Errata in the course notes, checked"
+    }
+
+    fn chapter(&self) -> Chapter {
+        Chapter::Appendix
+    }
+
+    fn summary(&self) -> &'static str {
+        "Each known mistake in the notes beside its correction, with a live numerical check."
+    }
+
+    fn ui(&mut self, ui: &mut Ui) {
+        egui::ScrollArea::vertical()
+            .id_salt("errata_scroll")
+            .show(ui, |ui| {
+                ui.heading(self.title());
+                ui.label(
+                    "The notes invite corrections. Below is every mistake found so far: what the notes \
+                     print, the correct form, and a check. Each check computes a reference value \
+                     independently (for example a matrix exponential by its series, or a velocity by \
+                     finite differences) and measures how far the printed form and the corrected form \
+                     are from it. The app itself always uses the corrected form.",
+                );
+                ui.add_space(4.0);
+                let (ok, all) = self.summary_counts();
+                ui.horizontal(|ui| {
+                    ui.label(
+                        RichText::new(format!(
+                            "{ok} of {all} corrections hold at every one of {BATCH} random \
+                             instances (seed {}).",
+                            self.seed
+                        ))
+                        .strong(),
+                    );
+                    if ui
+                        .button("New random instances")
+                        .on_hover_text("Check again with other random values")
+                        .clicked()
+                    {
+                        self.seed = (self.seed + 1) % 1_000_000_000;
+                    }
+                });
+                ui.label(
+                    RichText::new(format!(
+                        "“Holds” means the corrected form agrees with the reference within {}. The \
+                         printed form is wrong almost everywhere; at special values it can agree by \
+                         coincidence (for example, dropping cos(θ₁ + θ₂) is harmless when it equals 1). \
+                         Deviations are norms of differences.",
+                        format::number(TOLERANCE, 1)
+                    ))
+                    .weak(),
+                );
+                ui.separator();
+                let seed = self.seed;
+                let mut shown = SplitMix64::new(seed);
+                let example = Instance::draw(&mut shown);
+                let tallies = self.tallies().to_vec();
+                let mut chapter = "";
+                for ((heading, erratum), tally) in all_errata().iter().zip(&tallies) {
+                    if *heading != chapter {
+                        chapter = heading;
+                        ui.add_space(6.0);
+                        ui.label(RichText::new(*heading).heading());
+                    }
+                    erratum_card(ui, erratum, tally, &example);
+                }
+                ui.add_space(6.0);
+                ui.label(
+                    RichText::new(
+                        "Found another mistake? Add a row to the errata with a check like these.",
+                    )
+                    .weak(),
+                );
+            });
+    }
+
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+
+    fn query_keys(&self) -> &'static [&'static str] {
+        &[SEED_KEY]
+    }
+
+    fn to_query(&self) -> Vec<(String, String)> {
+        if self.seed == Self::default().seed {
+            Vec::new()
+        } else {
+            vec![(SEED_KEY.to_owned(), self.seed.to_string())]
+        }
+    }
+
+    fn apply_query(&mut self, query: &Query) -> Vec<ParamIssue> {
+        self.reset();
+        let mut issues = Vec::new();
+        if let Some(v) = query.get(SEED_KEY) {
+            match parse_number(v, 0.0..=MAX_SEED) {
+                Ok(s) if s.fract() == 0.0 => {
+                    #[expect(
+                        clippy::cast_possible_truncation,
+                        clippy::cast_sign_loss,
+                        reason = "a whole number in 0 ..= 1e9"
+                    )]
+                    let seed = s as u64;
+                    self.seed = seed;
+                }
+                Ok(_) => issues.push(ParamIssue::new(
+                    SEED_KEY,
+                    v,
+                    "the seed must be a whole number",
+                )),
+                Err(e) => issues.push(ParamIssue::new(SEED_KEY, v, format!("seed: {e}"))),
+            }
+        }
+        issues
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_erratum_has_a_check_and_is_confirmed() {
+        let mut lesson = ErrataLesson::default();
+        for (_, e) in all_errata() {
+            let t = tally(&e, 3);
+            assert!(
+                t.checked > BATCH / 2,
+                "{}: checked at {} instances",
+                e.location,
+                t.checked
+            );
+            assert!(
+                t.holds(),
+                "{}: the correction fails somewhere: {t:?}",
+                e.location
+            );
+            assert!(
+                t.confirmed * 10 >= t.checked * 9,
+                "{}: the printed form is wrong at most instances: {t:?}",
+                e.location
+            );
+        }
+        let (ok, all) = lesson.summary_counts();
+        assert_eq!((ok, all), (15, 15));
+    }
+
+    #[test]
+    fn seed_round_trips_and_bad_seeds_are_reported() {
+        let mut l = ErrataLesson::default();
+        let (q, _) = Query::parse("seed=42");
+        assert!(l.apply_query(&q).is_empty());
+        assert_eq!(l.to_query(), vec![("seed".to_owned(), "42".to_owned())]);
+        for bad in ["seed=1.5", "seed=-1", "seed=NaN", "seed=1e12"] {
+            let (q, _) = Query::parse(bad);
+            assert_eq!(l.apply_query(&q).len(), 1, "{bad}");
+            assert_eq!(l.seed(), 1, "{bad}: defaults kept");
+        }
+    }
+}
