@@ -3,6 +3,7 @@
 
 use crate::Lesson;
 use crate::lessons::errata::ErrataLesson;
+use crate::lessons::homogeneous_transforms::HomogeneousTransforms;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
 use crate::lessons::rigid_body_velocity::RigidBodyVelocity;
 use crate::lessons::rodrigues::Rodrigues;
@@ -14,6 +15,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::<ManipulabilityPlanar>::default(),
         Box::<Rodrigues>::default(),
+        Box::<HomogeneousTransforms>::default(),
         Box::<RotationComposition>::default(),
         Box::<ScrewsAndTwists>::default(),
         Box::<RigidBodyVelocity>::default(),
