@@ -26,7 +26,7 @@ use std::process::ExitCode;
 
 fn usage() -> &'static str {
     "usage: cargo xtask <serve [--port N] [--no-build] [--debug] | test | build-web [--debug] [--out DIR] | \
-     setup [--no-system] | check-deps | bench>"
+     setup [--no-system] | check-deps | bench [--no-criterion] [--no-site]>"
 }
 
 fn main() -> ExitCode {
