@@ -1,6 +1,11 @@
 //! Behaviour of the `homogeneous_transforms` lesson, driven through AccessKit: edit a frame, load
 //! homework 8, type matrices into the checker, answer the exercise, read the values shown.
 
+#![allow(
+    clippy::float_cmp,
+    reason = "values read back from a URL or set by a slider are compared exactly on purpose"
+)]
+
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, Queryable as _};

@@ -1,6 +1,11 @@
 //! Behaviour of the `rodrigues` lesson, driven through AccessKit like a student would: move the θ
 //! and N sliders, press the axis and angle buttons, answer the exercises, read the values shown.
 
+#![allow(
+    clippy::float_cmp,
+    reason = "values read back from a URL or set by a slider are compared exactly on purpose"
+)]
+
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, Queryable as _};

@@ -2,6 +2,8 @@
 //! (1 to 6 frames, any selection, point and frame, flags, matrix text, seed, camera), the query the
 //! lesson writes reads back without issues and to the same query.
 
+use std::fmt::Write as _;
+
 use proptest::prelude::*;
 use rbot_lessons::Lesson as _;
 use rbot_lessons::Query;
@@ -71,10 +73,10 @@ fn state_query() -> impl Strategy<Value = String> {
             if let Some(m) = m
                 && !m.is_empty()
             {
-                s.push_str(&format!("&m={m}"));
+                write!(s, "&m={m}").expect("writing to a String");
             }
             if let Some((yaw, pitch, d)) = cam {
-                s.push_str(&format!("&cam={yaw},{pitch},{d},0.5,-0.25,1"));
+                write!(s, "&cam={yaw},{pitch},{d},0.5,-0.25,1").expect("writing to a String");
             }
             s
         })

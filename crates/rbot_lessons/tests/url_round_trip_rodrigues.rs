@@ -2,6 +2,8 @@
 //! including zero, any angle in range, any N, any seed, any camera), the query the lesson writes
 //! reads back without issues and to the same query.
 
+use std::fmt::Write as _;
+
 use proptest::prelude::*;
 use rbot_lessons::Lesson as _;
 use rbot_lessons::Query;
@@ -26,7 +28,7 @@ fn state_query() -> impl Strategy<Value = String> {
             let list = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
             let mut s = format!("axis={}&theta={theta}&n={n}&seed={seed}", list(&axis));
             if let Some((yaw, pitch, d, t)) = cam {
-                s.push_str(&format!("&cam={yaw},{pitch},{d},{}", list(&t)));
+                write!(s, "&cam={yaw},{pitch},{d},{}", list(&t)).expect("writing to a String");
             }
             s
         })
