@@ -3,6 +3,7 @@
 
 use crate::Lesson;
 use crate::lessons::errata::ErrataLesson;
+use crate::lessons::euler_angles::EulerAngles;
 use crate::lessons::homogeneous_transforms::HomogeneousTransforms;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
 use crate::lessons::rigid_body_velocity::RigidBodyVelocity;
@@ -17,6 +18,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         Box::<Rodrigues>::default(),
         Box::<HomogeneousTransforms>::default(),
         Box::<RotationComposition>::default(),
+        Box::<EulerAngles>::default(),
         Box::<ScrewsAndTwists>::default(),
         Box::<RigidBodyVelocity>::default(),
         Box::<ErrataLesson>::default(),

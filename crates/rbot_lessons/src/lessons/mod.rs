@@ -1,6 +1,7 @@
 //! One module per lesson.
 
 pub mod errata;
+pub mod euler_angles;
 pub mod homogeneous_transforms;
 pub mod manipulability_planar;
 pub mod rigid_body_velocity;

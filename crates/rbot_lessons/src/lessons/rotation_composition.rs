@@ -755,7 +755,7 @@ impl RotationComposition {
         ui.label(RichText::new(self.step_explanation()).weak());
         let order = factor_order(partial);
         let count = order.len() + 1;
-        blocks_in_rows(ui, count, |ui, i| {
+        blocks_in_rows(ui, count, BLOCK_WIDTH, |ui, i| {
             if let Some(&idx) = order.get(i) {
                 let op = if i + 1 == order.len() { "=" } else { "·" };
                 ui.label(format!("{} (step {})", step_symbol(&partial[idx]), idx + 1));
@@ -797,7 +797,7 @@ impl RotationComposition {
             ("rc_rev_rev", "Reversed order", "R′", &rev, &r_rev),
             ("rc_rev_swapped", swapped_title, "R″", &swapped, &r_swapped),
         ];
-        blocks_in_rows(ui, columns.len(), |ui, i| {
+        blocks_in_rows(ui, columns.len(), BLOCK_WIDTH, |ui, i| {
             let (id, title, name, steps, m) = columns[i];
             ui.label(RichText::new(title).strong());
             ui.label(product_expression(name, steps));
@@ -1072,10 +1072,16 @@ impl RotationComposition {
 /// Width of one matrix block (a 3 × 3 grid with 3 decimals, its title and an operator).
 const BLOCK_WIDTH: f32 = 230.0;
 
-/// Lays out `count` blocks of [`BLOCK_WIDTH`] in as many rows as the width needs.
-fn blocks_in_rows(ui: &mut Ui, count: usize, mut block: impl FnMut(&mut Ui, usize)) {
+/// Lays out `count` blocks `width` points wide in as many rows as the available width needs (a
+/// wrapping layout that knows the blocks' width in advance; also used by `euler_angles`).
+pub(crate) fn blocks_in_rows(
+    ui: &mut Ui,
+    count: usize,
+    width: f32,
+    mut block: impl FnMut(&mut Ui, usize),
+) {
     let spacing = ui.spacing().item_spacing.x;
-    let fit = ((ui.available_width() + spacing) / (BLOCK_WIDTH + spacing)).floor();
+    let fit = ((ui.available_width() + spacing) / (width + spacing)).floor();
     #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_sign_loss,
@@ -1087,7 +1093,7 @@ fn blocks_in_rows(ui: &mut Ui, count: usize, mut block: impl FnMut(&mut Ui, usiz
         ui.horizontal_top(|ui| {
             for j in i..(i + per_row).min(count) {
                 ui.vertical(|ui| {
-                    ui.set_width(BLOCK_WIDTH);
+                    ui.set_width(width);
                     block(ui, j);
                 });
             }
