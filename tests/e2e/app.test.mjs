@@ -122,13 +122,16 @@ test("bad URL parameters are reported in the app, not fatal", async () => {
 
 test("widgets mount in a course page from data attributes", async () => {
   const { page, context, problems } = await open(browser, `${base}/web/embed-demo.html`, { viewport: { width: 900, height: 1400 } });
-  await page.waitForFunction(() => document.querySelectorAll("canvas[data-rbot-started]").length === 2, null, { timeout: 90_000 });
-  for (const id of ["stretched", "right-angle"]) {
+  await page.waitForFunction(() => document.querySelectorAll("canvas[data-rbot-started]").length === 3, null, { timeout: 90_000 });
+  for (const [id, lesson] of [["stretched", "manipulability_planar"], ["right-angle", "manipulability_planar"], ["composition", "rotation_composition"]]) {
+    await page.locator(`#${id}`).scrollIntoViewIfNeeded();
     const png = await waitForDrawn(page.locator(`#${id}`));
     await saveArtifact(`embed-${id}.png`, png);
     const query = await page.evaluate((id) => document.getElementById(id).rbotHandle.current_query(), id);
-    assert.match(query, /^lesson=manipulability_planar&embed=1&/, query);
+    assert.ok(query.startsWith(`lesson=${lesson}&embed=1`), query);
   }
+  const composition = await page.evaluate(() => document.getElementById("composition").rbotHandle.current_query());
+  assert.match(composition, /steps=zf90,xc45/, "the 3D widget keeps its state");
   const first = await page.evaluate(() => document.getElementById("stretched").rbotHandle.current_query());
   assert.match(first, /q=90,0,0/);
   assert.match(first, /ellipse=both/);
@@ -140,7 +143,7 @@ test("widgets mount in a course page from data attributes", async () => {
     const { mountAll } = await import("./rbot.js");
     await mountAll();
   });
-  for (const id of ["stretched", "right-angle"]) {
+  for (const id of ["stretched", "right-angle", "composition"]) {
     assert.equal(await page.locator(`#${id} canvas`).count(), 1, `${id} has one canvas`);
     await waitForDrawn(page.locator(`#${id}`));
   }

@@ -14,13 +14,17 @@ use crate::lessons::screws_and_twists::ScrewsAndTwists;
 /// A fresh instance of every lesson, in index order (grouped by chapter in the app).
 pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
     vec![
-        Box::<ManipulabilityPlanar>::default(),
-        Box::<Rodrigues>::default(),
-        Box::<HomogeneousTransforms>::default(),
+        // Chapter 3, in the order of the notes' homework: rotations, their coordinates, screws,
+        // velocities, then transforms of points.
         Box::<RotationComposition>::default(),
         Box::<EulerAngles>::default(),
+        Box::<Rodrigues>::default(),
         Box::<ScrewsAndTwists>::default(),
         Box::<RigidBodyVelocity>::default(),
+        Box::<HomogeneousTransforms>::default(),
+        // Chapter 4.
+        Box::<ManipulabilityPlanar>::default(),
+        // Appendix.
         Box::<ErrataLesson>::default(),
     ]
 }

@@ -216,6 +216,44 @@ pub const SEED_KEY: &str = "seed";
 /// The largest seed accepted from a URL.
 pub const MAX_SEED: f64 = 1e9;
 
+/// Reads a `seed=` value: a whole number from 0 to [`MAX_SEED`].
+///
+/// # Errors
+/// The reason for the [`ParamIssue`].
+pub fn parse_seed(value: &str) -> Result<u64, String> {
+    crate::url_state::parse_number(value, 0.0..=MAX_SEED)
+        .ok()
+        .filter(|s| s.fract() == 0.0)
+        .and_then(|_| value.trim().parse::<u64>().ok())
+        .ok_or_else(|| {
+            format!(
+                "the exercise seed must be a whole number from 0 to {}",
+                crate::url_state::format_number(MAX_SEED, 0)
+            )
+        })
+}
+
+/// Applies the `seed=` parameter of `query` (if any) to `seed`, or reports why it was ignored.
+pub fn read_seed(query: &crate::url_state::Query, seed: &mut u64, issues: &mut Vec<ParamIssue>) {
+    if let Some(v) = query.get(SEED_KEY) {
+        match parse_seed(v) {
+            Ok(s) => *seed = s,
+            Err(e) => issues.push(ParamIssue::new(SEED_KEY, v, e)),
+        }
+    }
+}
+
+/// The seed after `seed`: what a "New exercise" button draws (always within `0..=MAX_SEED`).
+pub fn next_seed(seed: u64) -> u64 {
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "MAX_SEED is a small positive whole number"
+    )]
+    let max = MAX_SEED as u64;
+    SplitMix64::new(seed).next_u64() % (max + 1)
+}
+
 #[cfg(test)]
 #[allow(clippy::float_cmp, reason = "exact round trips are the point")]
 mod tests {
@@ -252,6 +290,21 @@ mod tests {
             Vec3::Y,
             "first column is R e₁"
         );
+    }
+
+    #[test]
+    fn seeds_read_from_urls_and_advance_within_range() {
+        assert_eq!(parse_seed("42"), Ok(42));
+        assert_eq!(parse_seed(" 1000000000 "), Ok(1_000_000_000));
+        for bad in ["-1", "1.5", "1e10", "NaN", "x", ""] {
+            assert!(parse_seed(bad).is_err(), "{bad}");
+        }
+        let mut s = 7;
+        for _ in 0..1000 {
+            let n = next_seed(s);
+            assert!(n <= 1_000_000_000 && n != s);
+            s = n;
+        }
     }
 
     #[test]

@@ -202,7 +202,10 @@ fn fresh_answers(h: &mut Harness<'_, EulerAngles>) {
     let seed = h.state().seed();
     let mut l = EulerAngles::default();
     let (q, _) = rbot_lessons::Query::parse(&format!("seed={seed}"));
-    assert!(l.apply_query(&q).is_empty(), "a seed from the lesson is valid");
+    assert!(
+        l.apply_query(&q).is_empty(),
+        "a seed from the lesson is valid"
+    );
     *h.state_mut() = l;
     h.run();
 }

@@ -157,7 +157,12 @@ fn embed_mode_shows_one_widget_without_the_index() {
 
     let (mut h, _) = app("lesson=nope&embed=1", NARROW);
     h.run();
-    h.get_by_label_contains("There is no widget “nope”. Available widgets: manipulability_planar");
+    let ids: Vec<&str> = rbot_lessons::all_lessons().iter().map(|l| l.id()).collect();
+    h.get_by_label_contains(&format!(
+        "There is no widget “nope”. Available widgets: {}.",
+        ids.join(", ")
+    ));
+    assert!(ids.contains(&"euler_angles") && ids.contains(&"manipulability_planar"));
 }
 
 #[test]

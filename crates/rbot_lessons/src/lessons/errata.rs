@@ -11,8 +11,8 @@ use rbot_core::errata::{self, Erratum, ErratumCheck};
 use rbot_core::{se3, so3};
 
 use crate::format;
-use crate::space::{MAX_SEED, SEED_KEY, SplitMix64};
-use crate::url_state::{ParamIssue, Query, parse_number};
+use crate::space::{self, SEED_KEY, SplitMix64};
+use crate::url_state::{ParamIssue, Query};
 use crate::widgets::{Notice, notice_ui};
 use crate::{Chapter, Lesson};
 
@@ -371,7 +371,7 @@ impl Lesson for ErrataLesson {
                         .on_hover_text("Check again with other random values")
                         .clicked()
                     {
-                        self.seed = (self.seed + 1) % 1_000_000_000;
+                        self.seed = space::next_seed(self.seed);
                     }
                 });
                 ui.label(
@@ -427,25 +427,7 @@ impl Lesson for ErrataLesson {
     fn apply_query(&mut self, query: &Query) -> Vec<ParamIssue> {
         self.reset();
         let mut issues = Vec::new();
-        if let Some(v) = query.get(SEED_KEY) {
-            match parse_number(v, 0.0..=MAX_SEED) {
-                Ok(s) if s.fract() == 0.0 => {
-                    #[expect(
-                        clippy::cast_possible_truncation,
-                        clippy::cast_sign_loss,
-                        reason = "a whole number in 0 ..= 1e9"
-                    )]
-                    let seed = s as u64;
-                    self.seed = seed;
-                }
-                Ok(_) => issues.push(ParamIssue::new(
-                    SEED_KEY,
-                    v,
-                    "the seed must be a whole number",
-                )),
-                Err(e) => issues.push(ParamIssue::new(SEED_KEY, v, format!("seed: {e}"))),
-            }
-        }
+        space::read_seed(query, &mut self.seed, &mut issues);
         issues
     }
 }

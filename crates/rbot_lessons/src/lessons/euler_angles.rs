@@ -28,7 +28,7 @@ use rbot_scene::view3d::{
 
 use crate::exercise::{ExerciseState, Feedback, MAX_ANSWER_CHARS, parse_answer};
 use crate::format;
-use crate::lessons::rotation_composition::{angle_between, blocks_in_rows, parse_seed};
+use crate::lessons::rotation_composition::{angle_between, blocks_in_rows};
 use crate::space::{self, SEED_KEY, SplitMix64};
 use crate::url_state::{ParamIssue, Query, format_list, parse_list};
 use crate::widgets::{Notice, notice_ui, value_row};
@@ -249,8 +249,7 @@ impl EulerAngles {
     }
 
     fn new_exercise(&mut self) {
-        let mut rng = SplitMix64::new(self.seed);
-        self.seed = rng.next_u64() % 1_000_000_000 + 1;
+        self.seed = space::next_seed(self.seed);
         self.answer = Default::default();
         self.exercise = ExerciseState::default();
     }
@@ -988,12 +987,7 @@ impl Lesson for EulerAngles {
                 Err(issue) => issues.push(issue),
             }
         }
-        if let Some(v) = query.get(SEED_KEY) {
-            match parse_seed(v) {
-                Ok(s) => self.seed = s,
-                Err(e) => issues.push(ParamIssue::new(SEED_KEY, v, e)),
-            }
-        }
+        space::read_seed(query, &mut self.seed, &mut issues);
         issues
     }
 }

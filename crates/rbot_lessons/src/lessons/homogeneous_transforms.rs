@@ -27,8 +27,7 @@ use rbot_scene::view3d::{AXIS_COLORS, OrbitCamera, Scene3d, TriadStyle, Viewport
 
 use crate::exercise::{ExerciseState, Feedback};
 use crate::format;
-use crate::lessons::rodrigues::{next_seed, parse_seed};
-use crate::space::{self, MAX_SEED, SEED_KEY, SplitMix64, matrix_grid, vector_edit, vector_text};
+use crate::space::{self, SEED_KEY, SplitMix64, matrix_grid, vector_edit, vector_text};
 use crate::url_state::{
     MAX_VALUE_LEN, ParamIssue, Query, format_list, format_number, parse_list, parse_number,
 };
@@ -914,7 +913,7 @@ impl HomogeneousTransforms {
                 .on_hover_text("Draw another random instance (the seed is in the link)")
                 .clicked()
             {
-                self.seed = next_seed(self.seed);
+                self.seed = space::next_seed(self.seed);
                 self.exercise = ExerciseState::default();
             }
         });
@@ -1488,19 +1487,7 @@ impl Lesson for HomogeneousTransforms {
             // that Query already enforces.
             self.matrix_text = matrix_text_from_param(v);
         }
-        if let Some(v) = query.get(SEED_KEY) {
-            match parse_seed(v) {
-                Some(s) => self.seed = s,
-                None => issues.push(ParamIssue::new(
-                    SEED_KEY,
-                    v,
-                    format!(
-                        "the exercise seed must be a whole number from 0 to {}",
-                        format_number(MAX_SEED, 0)
-                    ),
-                )),
-            }
-        }
+        space::read_seed(query, &mut self.seed, &mut issues);
         if let Some(v) = query.get(space::CAMERA_KEY) {
             match space::camera_from_param(v) {
                 Ok(c) => self.camera = Some(c),

@@ -28,8 +28,7 @@ use crate::exercise::{ExerciseState, Feedback};
 use crate::format;
 use crate::lessons::screws_and_twists::{compact, list_exercise_ui, parse_numbers};
 use crate::space::{
-    self, MAX_SEED, SEED_KEY, SplitMix64, ground_and_world_frame, matrix_grid, v3, vector_edit,
-    vector_text,
+    self, SEED_KEY, SplitMix64, ground_and_world_frame, matrix_grid, v3, vector_edit, vector_text,
 };
 use crate::url_state::{ParamIssue, Query, format_list, format_number, parse_list, parse_number};
 use crate::widgets::{Notice, notice_ui, value_row};
@@ -408,8 +407,7 @@ impl RigidBodyVelocity {
     }
 
     fn new_exercise(&mut self) {
-        let mut rng = SplitMix64::new(self.seed);
-        self.seed = rng.next_u64() % 1_000_000_000;
+        self.seed = space::next_seed(self.seed);
         self.ex_twist = ExerciseState::default();
         self.ex_speed = ExerciseState::default();
     }
@@ -1082,22 +1080,7 @@ impl Lesson for RigidBodyVelocity {
             &mut self.angle_deg,
         );
         number("t", TIME_RANGE, "time (s)", &mut self.t);
-        if let Some(v) = query.get(SEED_KEY) {
-            match parse_number(v, 0.0..=MAX_SEED) {
-                #[expect(
-                    clippy::cast_possible_truncation,
-                    clippy::cast_sign_loss,
-                    reason = "a whole number in [0, 1e9]"
-                )]
-                Ok(x) if x.fract() == 0.0 => self.seed = x as u64,
-                Ok(_) => issues.push(ParamIssue::new(
-                    SEED_KEY,
-                    v,
-                    "the seed must be a whole number",
-                )),
-                Err(e) => issues.push(ParamIssue::new(SEED_KEY, v, format!("seed: {e}"))),
-            }
-        }
+        space::read_seed(query, &mut self.seed, &mut issues);
         if let Some(v) = query.get("cam") {
             match space::camera_from_param(v) {
                 Ok(c) => self.camera = c,

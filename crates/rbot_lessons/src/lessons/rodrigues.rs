@@ -24,8 +24,7 @@ use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle, Viewport3d};
 use crate::exercise::{ExerciseState, Feedback, numeric_exercise_ui, state_exercise_ui};
 use crate::format;
 use crate::space::{
-    self, MAX_SEED, SEED_KEY, SplitMix64, ground_and_world_frame, matrix_grid, vector_edit,
-    vector_text,
+    self, SEED_KEY, SplitMix64, ground_and_world_frame, matrix_grid, vector_edit, vector_text,
 };
 use crate::url_state::{ParamIssue, Query, format_list, format_number, parse_list, parse_number};
 use crate::widgets::{Notice, notice_ui, value_row};
@@ -116,17 +115,6 @@ impl ExerciseInstance {
             target: so3::exp(&(unit * target_angle)),
         }
     }
-}
-
-/// The seed after `seed`: what "New exercise" draws (always within `0..=MAX_SEED`).
-pub fn next_seed(seed: u64) -> u64 {
-    #[expect(
-        clippy::cast_possible_truncation,
-        clippy::cast_sign_loss,
-        reason = "MAX_SEED is a small positive whole number"
-    )]
-    let max = MAX_SEED as u64;
-    SplitMix64::new(seed).next_u64() % (max + 1)
 }
 
 /// Checks an answer (degrees) to exercise 1: the rotation angle of the seeded `R`. Every angle of
@@ -639,7 +627,7 @@ impl Rodrigues {
                 .on_hover_text("Draw another random instance (the seed is in the link)")
                 .clicked()
             {
-                self.seed = next_seed(self.seed);
+                self.seed = space::next_seed(self.seed);
                 self.exercises = Default::default();
             }
         });
@@ -938,19 +926,7 @@ impl Lesson for Rodrigues {
                 )),
             }
         }
-        if let Some(v) = query.get(SEED_KEY) {
-            match parse_seed(v) {
-                Some(s) => self.seed = s,
-                None => issues.push(ParamIssue::new(
-                    SEED_KEY,
-                    v,
-                    format!(
-                        "the exercise seed must be a whole number from 0 to {}",
-                        format_number(MAX_SEED, 0)
-                    ),
-                )),
-            }
-        }
+        space::read_seed(query, &mut self.seed, &mut issues);
         if let Some(v) = query.get(space::CAMERA_KEY) {
             match space::camera_from_param(v) {
                 Ok(c) => self.camera = c,
@@ -959,14 +935,6 @@ impl Lesson for Rodrigues {
         }
         issues
     }
-}
-
-/// A seed from a URL: a whole number in `0..=MAX_SEED`.
-pub(crate) fn parse_seed(v: &str) -> Option<u64> {
-    v.trim()
-        .parse::<u64>()
-        .ok()
-        .filter(|&s| u32::try_from(s).is_ok_and(|s| f64::from(s) <= MAX_SEED))
 }
 
 #[cfg(test)]
@@ -1055,17 +1023,6 @@ mod tests {
             }
             lesson.set_theta_deg(d + 20.0);
             assert!(!lesson.check_target().is_correct(), "seed {seed}");
-        }
-    }
-
-    #[test]
-    fn seeds_stay_in_range_and_differ() {
-        let mut s = DEFAULT_SEED;
-        for _ in 0..50 {
-            let n = next_seed(s);
-            assert!(parse_seed(&n.to_string()).is_some());
-            assert_ne!(n, s);
-            s = n;
         }
     }
 }

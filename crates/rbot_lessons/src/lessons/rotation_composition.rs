@@ -24,7 +24,7 @@ use rbot_scene::view3d::{AXIS_COLORS, OrbitCamera, Scene3d, TriadStyle, Viewport
 
 use crate::exercise::{ExerciseState, Feedback, state_exercise_ui};
 use crate::format;
-use crate::space::{self, MAX_SEED, SEED_KEY, SplitMix64};
+use crate::space::{self, SEED_KEY, SplitMix64};
 use crate::url_state::{ParamIssue, Query, format_number, parse_number};
 use crate::widgets::{Notice, notice_ui, value_row};
 use crate::{Chapter, Lesson};
@@ -468,8 +468,7 @@ impl RotationComposition {
     }
 
     fn new_exercise(&mut self) {
-        let mut rng = SplitMix64::new(self.seed);
-        self.seed = rng.next_u64() % 1_000_000_000 + 1;
+        self.seed = space::next_seed(self.seed);
         self.build = ExerciseState::default();
         self.product = ExerciseState::default();
         self.product_choice = None;
@@ -1406,12 +1405,7 @@ impl Lesson for RotationComposition {
                 Err(issue) => issues.push(issue),
             }
         }
-        if let Some(v) = query.get(SEED_KEY) {
-            match parse_seed(v) {
-                Ok(s) => self.seed = s,
-                Err(e) => issues.push(ParamIssue::new(SEED_KEY, v, e)),
-            }
-        }
+        space::read_seed(query, &mut self.seed, &mut issues);
         issues
     }
 }
@@ -1436,23 +1430,6 @@ pub fn parse_steps(value: &str) -> Result<Vec<ElementaryRotation>, String> {
         .enumerate()
         .map(|(i, t)| parse_step_token(t).map_err(|e| format!("step {}: {e}", i + 1)))
         .collect()
-}
-
-/// Reads a `seed=` value: a whole number from 0 to [`MAX_SEED`] (shared with `euler_angles`).
-///
-/// # Errors
-/// The reason for the [`ParamIssue`].
-pub fn parse_seed(value: &str) -> Result<u64, String> {
-    parse_number(value, 0.0..=MAX_SEED)
-        .ok()
-        .filter(|s| s.fract() == 0.0)
-        .and_then(|_| value.trim().parse::<u64>().ok())
-        .ok_or_else(|| {
-            format!(
-                "the exercise seed must be a whole number from 0 to {}",
-                format_number(MAX_SEED, 0)
-            )
-        })
 }
 
 #[cfg(test)]

@@ -28,8 +28,7 @@ use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle, Viewport3d};
 use crate::exercise::{ExerciseState, Feedback};
 use crate::format;
 use crate::space::{
-    self, MAX_SEED, SEED_KEY, SplitMix64, ground_and_world_frame, matrix_grid, v3, vector_edit,
-    vector_text,
+    self, SEED_KEY, SplitMix64, ground_and_world_frame, matrix_grid, v3, vector_edit, vector_text,
 };
 use crate::url_state::{ParamIssue, Query, format_list, format_number, parse_list, parse_number};
 use crate::widgets::{Notice, notice_ui, value_row};
@@ -1300,22 +1299,7 @@ impl Lesson for ScrewsAndTwists {
                 _ => issues.push(ParamIssue::new("inf", v, "must be 0 or 1")),
             }
         }
-        if let Some(v) = query.get(SEED_KEY) {
-            match parse_number(v, 0.0..=MAX_SEED) {
-                #[expect(
-                    clippy::cast_possible_truncation,
-                    clippy::cast_sign_loss,
-                    reason = "a whole number in [0, 1e9]"
-                )]
-                Ok(x) if x.fract() == 0.0 => self.seed = x as u64,
-                Ok(_) => issues.push(ParamIssue::new(
-                    SEED_KEY,
-                    v,
-                    "the seed must be a whole number",
-                )),
-                Err(e) => issues.push(ParamIssue::new(SEED_KEY, v, format!("seed: {e}"))),
-            }
-        }
+        space::read_seed(query, &mut self.seed, &mut issues);
         if let Some(v) = query.get("cam") {
             match space::camera_from_param(v) {
                 Ok(c) => self.camera = c,

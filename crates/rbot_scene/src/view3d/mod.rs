@@ -303,7 +303,7 @@ impl<'a> Viewport3d<'a> {
                 continue;
             }
             let ndc = clip.truncate() / clip.w;
-            if ndc.z > 1.0 || ndc.x.abs() > 1.2 || ndc.y.abs() > 1.2 {
+            if ndc.z > 1.0 || ndc.x.abs() > 1.0 || ndc.y.abs() > 1.0 {
                 continue;
             }
             let pos = Pos2::new(
@@ -312,7 +312,14 @@ impl<'a> Viewport3d<'a> {
             );
             // A dark halo keeps labels readable over bright meshes.
             let galley = painter.layout_no_wrap(l.text.clone(), font.clone(), l.color);
+            // Centred on its point, but kept inside the view so that text near an edge stays whole.
             let r = egui::Align2::CENTER_CENTER.anchor_size(pos, galley.size());
+            let inner = rect.shrink(3.0);
+            let shift = EVec2::new(
+                (inner.min.x - r.min.x).max(0.0) + (inner.max.x - r.max.x).min(0.0),
+                (inner.min.y - r.min.y).max(0.0) + (inner.max.y - r.max.y).min(0.0),
+            );
+            let r = r.translate(shift);
             painter.rect_filled(r.expand(1.0), 3.0, background.gamma_multiply(0.55));
             painter.galley(r.min, galley, l.color);
         }
