@@ -100,6 +100,66 @@ pub fn state_exercise_ui(
     });
 }
 
+/// Reads a list of numbers separated by commas, semicolons or spaces (brackets allowed).
+pub fn parse_numbers(input: &str) -> Option<Vec<f64>> {
+    let cleaned: String = input
+        .chars()
+        .map(|c| if "[]();,".contains(c) { ' ' } else { c })
+        .collect();
+    let values: Option<Vec<f64>> = cleaned
+        .split_whitespace()
+        .map(|p| {
+            p.replace('−', "-")
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+        })
+        .collect();
+    values.filter(|v| !v.is_empty())
+}
+
+/// An exercise answered by typing text (a list of numbers, or a pitch): prompt, text box labelled
+/// `name =`, "Check" button, verdict.
+pub fn list_exercise_ui(
+    ui: &mut Ui,
+    title: &str,
+    prompt: &str,
+    name: &str,
+    state: &mut ExerciseState,
+    check: impl FnOnce(&str) -> Feedback,
+) {
+    ui.group(|ui| {
+        ui.set_width(ui.available_width());
+        ui.label(RichText::new(format!("Exercise {title}")).strong());
+        ui.label(prompt);
+        let mut submitted = false;
+        ui.horizontal(|ui| {
+            let name = ui.label(format!("{name} ="));
+            let edit = ui
+                .add(
+                    egui::TextEdit::singleline(&mut state.input)
+                        .char_limit(80)
+                        .desired_width(200.0)
+                        .hint_text("answer"),
+                )
+                .labelled_by(name.id);
+            if edit.changed() {
+                state.feedback = None;
+            }
+            if edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+                submitted = true;
+            }
+            if ui.button(format!("Check {title}")).clicked() {
+                submitted = true;
+            }
+        });
+        if submitted {
+            state.feedback = Some(check(&state.input));
+        }
+        feedback_ui(ui, state.feedback.as_ref());
+    });
+}
+
 fn feedback_ui(ui: &mut Ui, feedback: Option<&Feedback>) {
     let Some(feedback) = feedback else { return };
     let (text, color) = match feedback {
@@ -126,5 +186,14 @@ mod tests {
         assert_eq!(parse_answer("ninety"), None);
         assert_eq!(parse_answer("NaN"), None);
         assert_eq!(parse_answer(""), None);
+    }
+
+    #[test]
+    fn lists_of_numbers_are_read_with_any_separator() {
+        assert_eq!(
+            parse_numbers("[0, 0, 1; 0 −3 2]"),
+            Some(vec![0.0, 0.0, 1.0, 0.0, -3.0, 2.0])
+        );
+        assert_eq!(parse_numbers("1, a"), None);
     }
 }

@@ -75,3 +75,13 @@ pub fn fixed(x: f64, decimals: usize) -> String {
     }
     format!("{s:>8}")
 }
+/// A vector written compactly for a prompt: `(1, -2, 0.5)`.
+pub fn compact(v: &[f64]) -> String {
+    format!(
+        "({})",
+        v.iter()
+            .map(|x| crate::url_state::format_number(*x, 3))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
+}

@@ -10,6 +10,7 @@
 
 pub mod exercise;
 pub mod format;
+pub mod layout;
 pub mod lessons;
 pub mod registry;
 pub mod space;

@@ -80,6 +80,32 @@ pub fn camera_from_param(value: &str) -> Result<OrbitCamera, ParamIssue> {
     ))
 }
 
+/// Reads the `cam=` parameter of `query` (see [`camera_from_param`]), if any; a bad value is added to
+/// `issues` and `None` returned.
+pub fn read_camera(
+    query: &crate::url_state::Query,
+    issues: &mut Vec<ParamIssue>,
+) -> Option<OrbitCamera> {
+    let value = query.get(CAMERA_KEY)?;
+    match camera_from_param(value) {
+        Ok(c) => Some(c),
+        Err(issue) => {
+            issues.push(issue);
+            None
+        }
+    }
+}
+
+/// Reads `cam=` like [`read_camera`], but returns the camera only if it differs from `home` (as
+/// written in the URL), for lessons that keep `None` while the view is at home.
+pub fn read_moved_camera(
+    query: &crate::url_state::Query,
+    home: &OrbitCamera,
+    issues: &mut Vec<ParamIssue>,
+) -> Option<OrbitCamera> {
+    read_camera(query, issues).filter(|c| camera_to_param(c) != camera_to_param(home))
+}
+
 /// Adds the camera to `out` if it differs from `home` (as written in the URL).
 pub fn push_camera(out: &mut Vec<(String, String)>, camera: &OrbitCamera, home: &OrbitCamera) {
     let now = camera_to_param(camera);
@@ -235,11 +261,8 @@ pub fn parse_seed(value: &str) -> Result<u64, String> {
 
 /// Applies the `seed=` parameter of `query` (if any) to `seed`, or reports why it was ignored.
 pub fn read_seed(query: &crate::url_state::Query, seed: &mut u64, issues: &mut Vec<ParamIssue>) {
-    if let Some(v) = query.get(SEED_KEY) {
-        match parse_seed(v) {
-            Ok(s) => *seed = s,
-            Err(e) => issues.push(ParamIssue::new(SEED_KEY, v, e)),
-        }
+    if let Some(s) = crate::url_state::read_param(query, SEED_KEY, issues, parse_seed) {
+        *seed = s;
     }
 }
 

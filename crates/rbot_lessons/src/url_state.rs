@@ -305,6 +305,83 @@ pub fn parse_list(
         .collect()
 }
 
+/// Reads `key=` from `query` (if present) with `parse`; a value that cannot be parsed becomes a
+/// [`ParamIssue`] with `parse`'s reason, and `None` is returned so the lesson keeps its default.
+pub fn read_param<T>(
+    query: &Query,
+    key: &str,
+    issues: &mut Vec<ParamIssue>,
+    parse: impl FnOnce(&str) -> Result<T, String>,
+) -> Option<T> {
+    let value = query.get(key)?;
+    match parse(value) {
+        Ok(x) => Some(x),
+        Err(e) => {
+            issues.push(ParamIssue::new(key, value, e));
+            None
+        }
+    }
+}
+
+/// Reads `key=` as a list of exactly `len` numbers within `range` ([`parse_list`]); a bad value is
+/// reported as “`what`: reason”.
+pub fn read_list(
+    query: &Query,
+    key: &str,
+    len: usize,
+    range: std::ops::RangeInclusive<f64>,
+    what: &str,
+    issues: &mut Vec<ParamIssue>,
+) -> Option<Vec<f64>> {
+    read_param(query, key, issues, |v| {
+        parse_list(v, len, range).map_err(|e| format!("{what}: {e}"))
+    })
+}
+
+/// Applies `key=` (three numbers within `range`, e.g. a point or an axis) to `target`, or reports
+/// why it was ignored as “`what`: reason”.
+pub fn read_vec3(
+    query: &Query,
+    key: &str,
+    range: std::ops::RangeInclusive<f64>,
+    what: &str,
+    target: &mut [f64; 3],
+    issues: &mut Vec<ParamIssue>,
+) {
+    if let Some(x) = read_list(query, key, 3, range, what, issues) {
+        target.copy_from_slice(&x);
+    }
+}
+
+/// Applies `key=` (one number within `range`) to `target`, or reports why it was ignored as
+/// “`what`: reason”.
+pub fn read_number(
+    query: &Query,
+    key: &str,
+    range: std::ops::RangeInclusive<f64>,
+    what: &str,
+    target: &mut f64,
+    issues: &mut Vec<ParamIssue>,
+) {
+    if let Some(x) = read_param(query, key, issues, |v| {
+        parse_number(v, range).map_err(|e| format!("{what}: {e}"))
+    }) {
+        *target = x;
+    }
+}
+
+/// Applies the on/off parameter `key=` (`1`/`true` or `0`/`false`) to `target`, or reports that it
+/// must be 0 or 1.
+pub fn read_flag(query: &Query, key: &str, target: &mut bool, issues: &mut Vec<ParamIssue>) {
+    if let Some(x) = read_param(query, key, issues, |v| match v {
+        "1" | "true" => Ok(true),
+        "0" | "false" => Ok(false),
+        _ => Err("must be 0 or 1".to_owned()),
+    }) {
+        *target = x;
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {

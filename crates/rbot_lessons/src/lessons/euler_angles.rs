@@ -28,9 +28,10 @@ use rbot_scene::view3d::{
 
 use crate::exercise::{ExerciseState, Feedback, MAX_ANSWER_CHARS, parse_answer};
 use crate::format;
+use crate::layout::{self, SidePanel};
 use crate::lessons::rotation_composition::{angle_between, blocks_in_rows};
 use crate::space::{self, SEED_KEY, SplitMix64};
-use crate::url_state::{ParamIssue, Query, format_list, parse_list};
+use crate::url_state::{ParamIssue, Query, format_list, read_list};
 use crate::widgets::{Notice, notice_ui, value_row};
 use crate::{Chapter, Lesson};
 
@@ -888,42 +889,34 @@ impl Lesson for EulerAngles {
     }
 
     fn ui(&mut self, ui: &mut Ui) {
-        let wide = ui.available_width() >= 780.0;
-        if wide {
-            egui::Panel::left("ea_side")
-                .resizable(true)
-                .default_size(350.0)
-                .min_size(300.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("ea_side_scroll")
-                        .show(ui, |ui| self.side_ui(ui));
-                });
-            egui::CentralPanel::no_frame().show(ui, |ui| {
+        layout::two_pane(
+            ui,
+            self,
+            "ea",
+            &SidePanel::at_least(350.0, 300.0),
+            Self::side_ui,
+            |l, ui, ()| {
                 let avail = ui.available_size();
                 let h = (avail.y * 0.56).max(260.0);
-                self.scene_ui(ui, EVec2::new(avail.x, h));
+                l.scene_ui(ui, EVec2::new(avail.x, h));
                 egui::ScrollArea::vertical()
                     .id_salt("ea_central_scroll")
-                    .show(ui, |ui| self.readings_ui(ui));
-            });
-        } else {
-            egui::ScrollArea::vertical()
-                .id_salt("ea_narrow_scroll")
-                .show(ui, |ui| {
-                    Self::intro_ui(ui);
-                    let width = ui.available_width();
-                    self.scene_ui(ui, EVec2::new(width, (0.8 * width).clamp(240.0, 420.0)));
-                    self.controls_ui(ui);
-                    ui.separator();
-                    self.lock_ui(ui);
-                    ui.separator();
-                    self.readings_ui(ui);
-                    ui.separator();
-                    self.exercise_ui(ui);
-                    self.errata_ui(ui);
-                });
-        }
+                    .show(ui, |ui| l.readings_ui(ui));
+            },
+            |l, ui| {
+                Self::intro_ui(ui);
+                let width = ui.available_width();
+                l.scene_ui(ui, EVec2::new(width, (0.8 * width).clamp(240.0, 420.0)));
+                l.controls_ui(ui);
+                ui.separator();
+                l.lock_ui(ui);
+                ui.separator();
+                l.readings_ui(ui);
+                ui.separator();
+                l.exercise_ui(ui);
+                l.errata_ui(ui);
+            },
+        );
     }
 
     fn reset(&mut self) {
@@ -967,25 +960,18 @@ impl Lesson for EulerAngles {
                 )),
             }
         }
-        if let Some(v) = query.get("angles") {
-            match parse_list(v, 3, ANGLE_RANGE_DEG) {
-                Ok(a) => self.angles = [a[0], a[1], a[2]].map(f64::to_radians),
-                Err(e) => issues.push(ParamIssue::new(
-                    "angles",
-                    v,
-                    format!("the three angles α, β, γ in degrees: {e}"),
-                )),
-            }
+        if let Some(a) = read_list(
+            query,
+            "angles",
+            3,
+            ANGLE_RANGE_DEG,
+            "the three angles α, β, γ in degrees",
+            &mut issues,
+        ) {
+            self.angles = [a[0], a[1], a[2]].map(f64::to_radians);
         }
-        if let Some(v) = query.get(space::CAMERA_KEY) {
-            match space::camera_from_param(v) {
-                Ok(c) => {
-                    if space::camera_to_param(&c) != space::camera_to_param(&Self::home_camera()) {
-                        self.camera = Some(c);
-                    }
-                }
-                Err(issue) => issues.push(issue),
-            }
+        if let Some(c) = space::read_moved_camera(query, &Self::home_camera(), &mut issues) {
+            self.camera = Some(c);
         }
         space::read_seed(query, &mut self.seed, &mut issues);
         issues

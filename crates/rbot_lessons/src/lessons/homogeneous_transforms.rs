@@ -27,9 +27,11 @@ use rbot_scene::view3d::{AXIS_COLORS, OrbitCamera, Scene3d, TriadStyle, Viewport
 
 use crate::exercise::{ExerciseState, Feedback};
 use crate::format;
+use crate::layout::{self, SidePanel};
 use crate::space::{self, SEED_KEY, SplitMix64, matrix_grid, vector_edit, vector_text};
 use crate::url_state::{
     MAX_VALUE_LEN, ParamIssue, Query, format_list, format_number, parse_list, parse_number,
+    read_flag, read_vec3,
 };
 use crate::widgets::{Notice, notice_ui, value_row};
 use crate::{Chapter, Lesson};
@@ -1342,30 +1344,22 @@ impl Lesson for HomogeneousTransforms {
     }
 
     fn ui(&mut self, ui: &mut Ui) {
-        let wide = ui.available_width() >= 780.0;
-        if wide {
-            egui::Panel::left("ht_side")
-                .resizable(true)
-                .default_size(460.0)
-                .size_range(340.0..=560.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("ht_side_scroll")
-                        .show(ui, |ui| self.side_ui(ui, None));
-                });
-            egui::CentralPanel::no_frame().show(ui, |ui| {
-                let poses = chain_poses(&self.frames);
+        layout::two_pane(
+            ui,
+            self,
+            "ht",
+            &SidePanel::within(460.0, 340.0..=560.0),
+            |l, ui| l.side_ui(ui, None),
+            |l, ui, ()| {
+                let poses = chain_poses(&l.frames);
                 let size = ui.available_size();
-                self.scene_ui(ui, &poses, size);
-            });
-        } else {
-            egui::ScrollArea::vertical()
-                .id_salt("ht_narrow_scroll")
-                .show(ui, |ui| {
-                    let width = ui.available_width();
-                    self.side_ui(ui, Some(width));
-                });
-        }
+                l.scene_ui(ui, &poses, size);
+            },
+            |l, ui| {
+                let width = ui.available_width();
+                l.side_ui(ui, Some(width));
+            },
+        );
     }
 
     fn reset(&mut self) {
@@ -1446,12 +1440,14 @@ impl Lesson for HomogeneousTransforms {
                 )),
             }
         }
-        if let Some(v) = query.get("pt") {
-            match parse_list(v, 3, -POINT_LIMIT..=POINT_LIMIT) {
-                Ok(p) => self.point = [p[0], p[1], p[2]],
-                Err(e) => issues.push(ParamIssue::new("pt", v, format!("point x, y, z: {e}"))),
-            }
-        }
+        read_vec3(
+            query,
+            "pt",
+            -POINT_LIMIT..=POINT_LIMIT,
+            "point x, y, z",
+            &mut self.point,
+            &mut issues,
+        );
         if let Some(v) = query.get("in") {
             let k = if v.trim() == "s" {
                 Some(0)
@@ -1474,13 +1470,7 @@ impl Lesson for HomogeneousTransforms {
             ("vec", &mut self.show_vector),
             ("rev", &mut self.show_reversed),
         ] {
-            if let Some(v) = query.get(key) {
-                match v {
-                    "1" | "true" => *flag = true,
-                    "0" | "false" => *flag = false,
-                    _ => issues.push(ParamIssue::new(key, v, "must be 0 or 1")),
-                }
-            }
+            read_flag(query, key, flag, &mut issues);
         }
         if let Some(v) = query.get("m") {
             // Any text is kept (the checker explains what is wrong with it), within the size bound
@@ -1488,11 +1478,8 @@ impl Lesson for HomogeneousTransforms {
             self.matrix_text = matrix_text_from_param(v);
         }
         space::read_seed(query, &mut self.seed, &mut issues);
-        if let Some(v) = query.get(space::CAMERA_KEY) {
-            match space::camera_from_param(v) {
-                Ok(c) => self.camera = Some(c),
-                Err(issue) => issues.push(issue),
-            }
+        if let Some(c) = space::read_camera(query, &mut issues) {
+            self.camera = Some(c);
         }
         issues
     }

@@ -20,7 +20,11 @@ use rbot_scene::{Camera2d, Painter2d, View2d, convert};
 
 use crate::exercise::{ExerciseState, Feedback, numeric_exercise_ui, state_exercise_ui};
 use crate::format;
-use crate::url_state::{ParamIssue, Query, format_list, format_number, parse_list, parse_number};
+use crate::layout::{self, SidePanel};
+use crate::url_state::{
+    ParamIssue, Query, format_list, format_number, parse_list, parse_number, read_flag, read_list,
+    read_param,
+};
 use crate::widgets::{Notice, matrix_ui, notice_ui, value_row};
 use crate::{Chapter, Lesson};
 
@@ -945,67 +949,57 @@ impl Lesson for ManipulabilityPlanar {
     }
 
     fn ui(&mut self, ui: &mut Ui) {
-        let wide = ui.available_width() >= 780.0;
-        if wide {
-            let report = egui::Panel::left("mp_side")
-                .resizable(true)
-                .default_size(370.0)
-                .min_size(300.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("mp_side_scroll")
-                        .show(ui, |ui| {
-                            Self::intro_ui(ui);
-                            ui.separator();
-                            self.controls_ui(ui);
-                            ui.separator();
-                            let report = self.report();
-                            match &report {
-                                Ok(r) => {
-                                    self.values_ui(ui, r);
-                                    ui.separator();
-                                    self.exercises_ui(ui, r);
-                                    self.errata_ui(ui);
-                                }
-                                Err(e) => {
-                                    notice_ui(ui, Notice::Error, e);
-                                }
-                            }
-                            report
-                        })
-                        .inner
-                })
-                .inner;
-            egui::CentralPanel::no_frame().show(ui, |ui| {
+        layout::two_pane(
+            ui,
+            self,
+            "mp",
+            &SidePanel::at_least(370.0, 300.0),
+            |l, ui| {
+                Self::intro_ui(ui);
+                ui.separator();
+                l.controls_ui(ui);
+                ui.separator();
+                let report = l.report();
+                match &report {
+                    Ok(r) => {
+                        l.values_ui(ui, r);
+                        ui.separator();
+                        l.exercises_ui(ui, r);
+                        l.errata_ui(ui);
+                    }
+                    Err(e) => {
+                        notice_ui(ui, Notice::Error, e);
+                    }
+                }
+                report
+            },
+            |l, ui, report| {
                 let Ok(report) = report else { return };
                 let plot_height = 170.0;
                 let avail = ui.available_size();
                 let scene = EVec2::new(avail.x, (avail.y - plot_height - 36.0).max(200.0));
-                self.scene_ui(ui, &report, scene);
-                self.plot_ui(ui, &report, plot_height);
-            });
-        } else {
-            egui::ScrollArea::vertical()
-                .id_salt("mp_narrow_scroll")
-                .show(ui, |ui| {
-                    Self::intro_ui(ui);
-                    self.controls_ui(ui);
-                    let report = match self.report() {
-                        Ok(r) => r,
-                        Err(e) => {
-                            notice_ui(ui, Notice::Error, &e);
-                            return;
-                        }
-                    };
-                    let width = ui.available_width();
-                    let scene = EVec2::new(width, (0.8 * width).clamp(220.0, 420.0));
-                    self.scene_ui(ui, &report, scene);
-                    self.plot_ui(ui, &report, 150.0);
-                    self.values_ui(ui, &report);
-                    self.exercises_ui(ui, &report);
-                    self.errata_ui(ui);
-                });
-        }
+                l.scene_ui(ui, &report, scene);
+                l.plot_ui(ui, &report, plot_height);
+            },
+            |l, ui| {
+                Self::intro_ui(ui);
+                l.controls_ui(ui);
+                let report = match l.report() {
+                    Ok(r) => r,
+                    Err(e) => {
+                        notice_ui(ui, Notice::Error, &e);
+                        return;
+                    }
+                };
+                let width = ui.available_width();
+                let scene = EVec2::new(width, (0.8 * width).clamp(220.0, 420.0));
+                l.scene_ui(ui, &report, scene);
+                l.plot_ui(ui, &report, 150.0);
+                l.values_ui(ui, &report);
+                l.exercises_ui(ui, &report);
+                l.errata_ui(ui);
+            },
+        );
     }
 
     fn reset(&mut self) {
@@ -1081,21 +1075,25 @@ impl Lesson for ManipulabilityPlanar {
             }
         }
         let dof = self.robot.dof();
-        if let Some(v) = query.get("l") {
-            match parse_list(v, dof, LENGTH_RANGE) {
-                Ok(l) => self.arm_mut().lengths = l,
-                Err(e) => issues.push(ParamIssue::new("l", v, format!("link lengths (m): {e}"))),
-            }
+        if let Some(l) = read_list(
+            query,
+            "l",
+            dof,
+            LENGTH_RANGE,
+            "link lengths (m)",
+            &mut issues,
+        ) {
+            self.arm_mut().lengths = l;
         }
-        if let Some(v) = query.get("q") {
-            match parse_list(v, dof, ANGLE_RANGE_DEG) {
-                Ok(q) => self.set_pose_deg(&q),
-                Err(e) => issues.push(ParamIssue::new(
-                    "q",
-                    v,
-                    format!("joint angles (degrees): {e}"),
-                )),
-            }
+        if let Some(q) = read_list(
+            query,
+            "q",
+            dof,
+            ANGLE_RANGE_DEG,
+            "joint angles (degrees)",
+            &mut issues,
+        ) {
+            self.set_pose_deg(&q);
         }
         if let Some(v) = query.get("ellipse") {
             match EllipseMode::ALL.iter().find(|m| m.slug() == v) {
@@ -1107,11 +1105,10 @@ impl Lesson for ManipulabilityPlanar {
                 )),
             }
         }
-        if let Some(v) = query.get("fscale") {
-            match parse_number(v, FORCE_SCALE_RANGE) {
-                Ok(s) => self.force_scale = s,
-                Err(e) => issues.push(ParamIssue::new("fscale", v, e)),
-            }
+        if let Some(s) = read_param(query, "fscale", &mut issues, |v| {
+            parse_number(v, FORCE_SCALE_RANGE)
+        }) {
+            self.force_scale = s;
         }
         if let Some(v) = query.get("sweep") {
             match v.parse::<usize>() {
@@ -1123,13 +1120,7 @@ impl Lesson for ManipulabilityPlanar {
                 )),
             }
         }
-        if let Some(v) = query.get("workspace") {
-            match v {
-                "1" | "true" => self.show_workspace = true,
-                "0" | "false" => self.show_workspace = false,
-                _ => issues.push(ParamIssue::new("workspace", v, "must be 0 or 1")),
-            }
-        }
+        read_flag(query, "workspace", &mut self.show_workspace, &mut issues);
         if let Some(v) = query.get("view") {
             // Centre and zoom are clamped to what the camera allows (never rejected for being big),
             // so that every link the app writes is read back.

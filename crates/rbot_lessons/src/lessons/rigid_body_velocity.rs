@@ -24,13 +24,13 @@ use rbot_scene::glam::Vec3;
 use rbot_scene::palette::Palette;
 use rbot_scene::view3d::{OrbitCamera, PickId, Scene3d, TriadStyle, Viewport3d};
 
-use crate::exercise::{ExerciseState, Feedback};
-use crate::format;
-use crate::lessons::screws_and_twists::{compact, list_exercise_ui, parse_numbers};
+use crate::exercise::{ExerciseState, Feedback, list_exercise_ui, parse_numbers};
+use crate::format::{self, compact};
+use crate::layout::{self, SidePanel};
 use crate::space::{
     self, SEED_KEY, SplitMix64, ground_and_world_frame, matrix_grid, v3, vector_edit, vector_text,
 };
-use crate::url_state::{ParamIssue, Query, format_list, format_number, parse_list, parse_number};
+use crate::url_state::{ParamIssue, Query, format_list, format_number, read_number, read_vec3};
 use crate::widgets::{Notice, notice_ui, value_row};
 use crate::{Chapter, Lesson};
 
@@ -923,64 +923,56 @@ impl Lesson for RigidBodyVelocity {
 
     fn ui(&mut self, ui: &mut Ui) {
         let report = self.report();
-        let wide = ui.available_width() >= 780.0;
-        if wide {
-            egui::Panel::left("rbv_side")
-                .resizable(true)
-                .default_size(390.0)
-                .min_size(320.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("rbv_side_scroll")
-                        .show(ui, |ui| {
-                            Self::intro_ui(ui);
-                            ui.separator();
-                            self.controls_ui(ui);
-                            if report.is_err() {
-                                Self::pose_error_ui(ui);
-                            }
-                            ui.separator();
-                            self.animation_ui(ui);
-                            ui.separator();
-                            self.exercises_ui(ui);
-                            if let Ok(r) = &report {
-                                Self::errata_ui(ui, r);
-                            }
-                        });
-                });
-            egui::CentralPanel::no_frame().show(ui, |ui| {
+        layout::two_pane(
+            ui,
+            self,
+            "rbv",
+            &SidePanel::at_least(390.0, 320.0),
+            |l, ui| {
+                Self::intro_ui(ui);
+                ui.separator();
+                l.controls_ui(ui);
+                if report.is_err() {
+                    Self::pose_error_ui(ui);
+                }
+                ui.separator();
+                l.animation_ui(ui);
+                ui.separator();
+                l.exercises_ui(ui);
+                if let Ok(r) = &report {
+                    Self::errata_ui(ui, r);
+                }
+            },
+            |l, ui, ()| {
                 let avail = ui.available_size();
                 let view = EVec2::new(avail.x, (avail.y * 0.46).max(240.0));
-                self.scene_ui(ui, report.as_ref().ok(), view);
+                l.scene_ui(ui, report.as_ref().ok(), view);
                 egui::ScrollArea::vertical()
                     .id_salt("rbv_values_scroll")
                     .show(ui, |ui| match &report {
-                        Ok(r) => self.values_ui(ui, r, true),
+                        Ok(r) => l.values_ui(ui, r, true),
                         Err(_) => Self::pose_error_ui(ui),
                     });
-            });
-        } else {
-            egui::ScrollArea::vertical()
-                .id_salt("rbv_narrow_scroll")
-                .show(ui, |ui| {
-                    Self::intro_ui(ui);
-                    self.controls_ui(ui);
-                    if report.is_err() {
-                        Self::pose_error_ui(ui);
-                    }
-                    self.animation_ui(ui);
-                    let width = ui.available_width();
-                    let view = EVec2::new(width, (0.8 * width).clamp(220.0, 420.0));
-                    self.scene_ui(ui, report.as_ref().ok(), view);
-                    if let Ok(r) = &report {
-                        self.values_ui(ui, r, false);
-                    }
-                    self.exercises_ui(ui);
-                    if let Ok(r) = &report {
-                        Self::errata_ui(ui, r);
-                    }
-                });
-        }
+            },
+            |l, ui| {
+                Self::intro_ui(ui);
+                l.controls_ui(ui);
+                if report.is_err() {
+                    Self::pose_error_ui(ui);
+                }
+                l.animation_ui(ui);
+                let width = ui.available_width();
+                let view = EVec2::new(width, (0.8 * width).clamp(220.0, 420.0));
+                l.scene_ui(ui, report.as_ref().ok(), view);
+                if let Ok(r) = &report {
+                    l.values_ui(ui, r, false);
+                }
+                l.exercises_ui(ui);
+                if let Ok(r) = &report {
+                    Self::errata_ui(ui, r);
+                }
+            },
+        );
     }
 
     fn step(&mut self, dt_secs: f64) -> bool {
@@ -1047,45 +1039,58 @@ impl Lesson for RigidBodyVelocity {
                 _ => issues.push(ParamIssue::new("frame", v, "must be body or space")),
             }
         }
-        let mut vector = |key: &str, limit: f64, what: &str, target: &mut [f64; 3]| {
-            if let Some(v) = query.get(key) {
-                match parse_list(v, 3, -limit..=limit) {
-                    Ok(x) => target.copy_from_slice(&x),
-                    Err(e) => issues.push(ParamIssue::new(key, v, format!("{what}: {e}"))),
-                }
-            }
-        };
-        vector(
+        read_vec3(
+            query,
             "w",
-            TWIST_LIMIT,
+            -TWIST_LIMIT..=TWIST_LIMIT,
             "angular velocity (rad/s)",
             &mut self.omega,
+            &mut issues,
         );
-        vector("v", TWIST_LIMIT, "linear velocity (m/s)", &mut self.vel);
-        vector("axis", AXIS_LIMIT, "rotation axis of T0", &mut self.axis);
-        vector("p0", POSITION_LIMIT, "position of T0 (m)", &mut self.p0);
-        vector("pt", POSITION_LIMIT, "picked point (m)", &mut self.point);
-        let mut number = |key: &str, range: RangeInclusive<f64>, what: &str, target: &mut f64| {
-            if let Some(v) = query.get(key) {
-                match parse_number(v, range) {
-                    Ok(x) => *target = x,
-                    Err(e) => issues.push(ParamIssue::new(key, v, format!("{what}: {e}"))),
-                }
-            }
-        };
-        number(
+        read_vec3(
+            query,
+            "v",
+            -TWIST_LIMIT..=TWIST_LIMIT,
+            "linear velocity (m/s)",
+            &mut self.vel,
+            &mut issues,
+        );
+        read_vec3(
+            query,
+            "axis",
+            -AXIS_LIMIT..=AXIS_LIMIT,
+            "rotation axis of T0",
+            &mut self.axis,
+            &mut issues,
+        );
+        read_vec3(
+            query,
+            "p0",
+            -POSITION_LIMIT..=POSITION_LIMIT,
+            "position of T0 (m)",
+            &mut self.p0,
+            &mut issues,
+        );
+        read_vec3(
+            query,
+            "pt",
+            -POSITION_LIMIT..=POSITION_LIMIT,
+            "picked point (m)",
+            &mut self.point,
+            &mut issues,
+        );
+        read_number(
+            query,
             "angle",
             ANGLE_RANGE_DEG,
             "angle of T0 (degrees)",
             &mut self.angle_deg,
+            &mut issues,
         );
-        number("t", TIME_RANGE, "time (s)", &mut self.t);
+        read_number(query, "t", TIME_RANGE, "time (s)", &mut self.t, &mut issues);
         space::read_seed(query, &mut self.seed, &mut issues);
-        if let Some(v) = query.get("cam") {
-            match space::camera_from_param(v) {
-                Ok(c) => self.camera = c,
-                Err(e) => issues.push(e),
-            }
+        if let Some(c) = space::read_camera(query, &mut issues) {
+            self.camera = c;
         }
         issues
     }

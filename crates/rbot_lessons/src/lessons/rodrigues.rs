@@ -23,10 +23,11 @@ use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle, Viewport3d};
 
 use crate::exercise::{ExerciseState, Feedback, numeric_exercise_ui, state_exercise_ui};
 use crate::format;
+use crate::layout::{self, SidePanel};
 use crate::space::{
     self, SEED_KEY, SplitMix64, ground_and_world_frame, matrix_grid, vector_edit, vector_text,
 };
-use crate::url_state::{ParamIssue, Query, format_list, format_number, parse_list, parse_number};
+use crate::url_state::{ParamIssue, Query, format_list, format_number, read_number, read_vec3};
 use crate::widgets::{Notice, notice_ui, value_row};
 use crate::{Chapter, Lesson};
 
@@ -809,66 +810,58 @@ impl Lesson for Rodrigues {
     }
 
     fn ui(&mut self, ui: &mut Ui) {
-        let wide = ui.available_width() >= 780.0;
-        if wide {
-            egui::Panel::left("rd_side")
-                .resizable(true)
-                .default_size(440.0)
-                .size_range(320.0..=520.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("rd_side_scroll")
-                        .show(ui, |ui| {
-                            Self::intro_ui(ui);
-                            ui.separator();
-                            self.controls_ui(ui);
-                            // The controls may have changed the state.
-                            let c = self.compute().ok();
-                            self.axis_notice_ui(ui, c.as_ref());
-                            if let Some(c) = &c {
-                                ui.separator();
-                                Self::hat_ui(ui, c);
-                                ui.separator();
-                                self.closed_form_ui(ui, c);
-                                ui.separator();
-                                self.series_ui(ui, c, None);
-                                ui.separator();
-                                self.log_ui(ui, c);
-                            }
-                            ui.separator();
-                            self.exercises_ui(ui);
-                        });
-                });
-            egui::CentralPanel::no_frame().show(ui, |ui| {
-                let computed = self.compute().ok();
+        layout::two_pane(
+            ui,
+            self,
+            "rd",
+            &SidePanel::within(440.0, 320.0..=520.0),
+            |l, ui| {
+                Self::intro_ui(ui);
+                ui.separator();
+                l.controls_ui(ui);
+                // The controls may have changed the state.
+                let c = l.compute().ok();
+                l.axis_notice_ui(ui, c.as_ref());
+                if let Some(c) = &c {
+                    ui.separator();
+                    Self::hat_ui(ui, c);
+                    ui.separator();
+                    l.closed_form_ui(ui, c);
+                    ui.separator();
+                    l.series_ui(ui, c, None);
+                    ui.separator();
+                    l.log_ui(ui, c);
+                }
+                ui.separator();
+                l.exercises_ui(ui);
+            },
+            |l, ui, ()| {
+                let computed = l.compute().ok();
                 let plot_height = 190.0;
                 let avail = ui.available_size();
                 let size = EVec2::new(avail.x, (avail.y - plot_height - 12.0).max(220.0));
-                self.scene_ui(ui, computed.as_ref(), size);
+                l.scene_ui(ui, computed.as_ref(), size);
                 if let Some(c) = &computed {
-                    self.plot_ui(ui, c, plot_height);
+                    l.plot_ui(ui, c, plot_height);
                 }
-            });
-        } else {
-            egui::ScrollArea::vertical()
-                .id_salt("rd_narrow_scroll")
-                .show(ui, |ui| {
-                    Self::intro_ui(ui);
-                    self.controls_ui(ui);
-                    let c = self.compute().ok();
-                    self.axis_notice_ui(ui, c.as_ref());
-                    let width = ui.available_width();
-                    let size = EVec2::new(width, (0.8 * width).clamp(220.0, 400.0));
-                    self.scene_ui(ui, c.as_ref(), size);
-                    if let Some(c) = &c {
-                        Self::hat_ui(ui, c);
-                        self.closed_form_ui(ui, c);
-                        self.series_ui(ui, c, Some(150.0));
-                        self.log_ui(ui, c);
-                    }
-                    self.exercises_ui(ui);
-                });
-        }
+            },
+            |l, ui| {
+                Self::intro_ui(ui);
+                l.controls_ui(ui);
+                let c = l.compute().ok();
+                l.axis_notice_ui(ui, c.as_ref());
+                let width = ui.available_width();
+                let size = EVec2::new(width, (0.8 * width).clamp(220.0, 400.0));
+                l.scene_ui(ui, c.as_ref(), size);
+                if let Some(c) = &c {
+                    Self::hat_ui(ui, c);
+                    l.closed_form_ui(ui, c);
+                    l.series_ui(ui, c, Some(150.0));
+                    l.log_ui(ui, c);
+                }
+                l.exercises_ui(ui);
+            },
+        );
     }
 
     fn reset(&mut self) {
@@ -902,18 +895,22 @@ impl Lesson for Rodrigues {
     fn apply_query(&mut self, query: &Query) -> Vec<ParamIssue> {
         self.reset();
         let mut issues = Vec::new();
-        if let Some(v) = query.get("axis") {
-            match parse_list(v, 3, -AXIS_LIMIT..=AXIS_LIMIT) {
-                Ok(a) => self.axis = [a[0], a[1], a[2]],
-                Err(e) => issues.push(ParamIssue::new("axis", v, format!("axis x, y, z: {e}"))),
-            }
-        }
-        if let Some(v) = query.get("theta") {
-            match parse_number(v, ANGLE_RANGE_DEG) {
-                Ok(d) => self.theta_deg = d,
-                Err(e) => issues.push(ParamIssue::new("theta", v, format!("angle (degrees): {e}"))),
-            }
-        }
+        read_vec3(
+            query,
+            "axis",
+            -AXIS_LIMIT..=AXIS_LIMIT,
+            "axis x, y, z",
+            &mut self.axis,
+            &mut issues,
+        );
+        read_number(
+            query,
+            "theta",
+            ANGLE_RANGE_DEG,
+            "angle (degrees)",
+            &mut self.theta_deg,
+            &mut issues,
+        );
         if let Some(v) = query.get("n") {
             match v.trim().parse::<usize>() {
                 Ok(n) if n <= MAX_TERMS => self.terms = n,
@@ -927,11 +924,8 @@ impl Lesson for Rodrigues {
             }
         }
         space::read_seed(query, &mut self.seed, &mut issues);
-        if let Some(v) = query.get(space::CAMERA_KEY) {
-            match space::camera_from_param(v) {
-                Ok(c) => self.camera = c,
-                Err(issue) => issues.push(issue),
-            }
+        if let Some(c) = space::read_camera(query, &mut issues) {
+            self.camera = c;
         }
         issues
     }

@@ -24,8 +24,9 @@ use rbot_scene::view3d::{AXIS_COLORS, OrbitCamera, Scene3d, TriadStyle, Viewport
 
 use crate::exercise::{ExerciseState, Feedback, state_exercise_ui};
 use crate::format;
+use crate::layout::{self, SidePanel};
 use crate::space::{self, SEED_KEY, SplitMix64};
-use crate::url_state::{ParamIssue, Query, format_number, parse_number};
+use crate::url_state::{ParamIssue, Query, format_number, parse_number, read_flag};
 use crate::widgets::{Notice, notice_ui, value_row};
 use crate::{Chapter, Lesson};
 
@@ -1243,58 +1244,50 @@ impl Lesson for RotationComposition {
     fn ui(&mut self, ui: &mut Ui) {
         let frames = compose_steps(&self.steps);
         self.shown = self.shown.min(self.steps.len());
-        let wide = ui.available_width() >= 780.0;
-        if wide {
-            egui::Panel::left("rc_side")
-                .resizable(true)
-                .default_size(340.0)
-                .min_size(300.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("rc_side_scroll")
-                        .show(ui, |ui| self.side_ui(ui));
-                });
-            let frames = compose_steps(&self.steps);
-            egui::CentralPanel::no_frame().show(ui, |ui| {
+        layout::two_pane(
+            ui,
+            self,
+            "rc",
+            &SidePanel::at_least(340.0, 300.0),
+            Self::side_ui,
+            |l, ui, ()| {
+                let frames = compose_steps(&l.steps);
                 let avail = ui.available_size();
-                let share = if self.show_reverse { 0.44 } else { 0.6 };
+                let share = if l.show_reverse { 0.44 } else { 0.6 };
                 let h = (avail.y * share).max(260.0);
-                self.scene_ui(ui, &frames, EVec2::new(avail.x, h));
+                l.scene_ui(ui, &frames, EVec2::new(avail.x, h));
                 egui::ScrollArea::vertical()
                     .id_salt("rc_central_scroll")
                     .show(ui, |ui| {
-                        self.product_ui(ui, &frames);
-                        if self.show_reverse {
+                        l.product_ui(ui, &frames);
+                        if l.show_reverse {
                             ui.separator();
-                            self.reverse_ui(ui);
+                            l.reverse_ui(ui);
                         }
                     });
-            });
-        } else {
-            egui::ScrollArea::vertical()
-                .id_salt("rc_narrow_scroll")
-                .show(ui, |ui| {
-                    Self::intro_ui(ui);
-                    let width = ui.available_width();
-                    self.scene_ui(
-                        ui,
-                        &frames,
-                        EVec2::new(width, (0.8 * width).clamp(240.0, 420.0)),
-                    );
-                    self.scrubber_ui(ui);
-                    let frames = compose_steps(&self.steps);
-                    self.product_ui(ui, &frames);
+            },
+            |l, ui| {
+                Self::intro_ui(ui);
+                let width = ui.available_width();
+                l.scene_ui(
+                    ui,
+                    &frames,
+                    EVec2::new(width, (0.8 * width).clamp(240.0, 420.0)),
+                );
+                l.scrubber_ui(ui);
+                let frames = compose_steps(&l.steps);
+                l.product_ui(ui, &frames);
+                ui.separator();
+                l.steps_ui(ui);
+                if l.show_reverse {
                     ui.separator();
-                    self.steps_ui(ui);
-                    if self.show_reverse {
-                        ui.separator();
-                        self.reverse_ui(ui);
-                    }
-                    ui.separator();
-                    self.exercises_ui(ui);
-                    self.erratum_ui(ui);
-                });
-        }
+                    l.reverse_ui(ui);
+                }
+                ui.separator();
+                l.exercises_ui(ui);
+                l.erratum_ui(ui);
+            },
+        );
     }
 
     fn step(&mut self, dt_secs: f64) -> bool {
@@ -1386,24 +1379,10 @@ impl Lesson for RotationComposition {
             ("reverse", &mut self.show_reverse),
             ("goal", &mut self.show_goal),
         ] {
-            if let Some(v) = query.get(key) {
-                match v {
-                    "1" | "true" => *flag = true,
-                    "0" | "false" => *flag = false,
-                    _ => issues.push(ParamIssue::new(key, v, "must be 0 or 1")),
-                }
-            }
+            read_flag(query, key, flag, &mut issues);
         }
-        if let Some(v) = query.get(space::CAMERA_KEY) {
-            match space::camera_from_param(v) {
-                Ok(c) => {
-                    let home = self.home_camera();
-                    if space::camera_to_param(&c) != space::camera_to_param(&home) {
-                        self.camera = Some(c);
-                    }
-                }
-                Err(issue) => issues.push(issue),
-            }
+        if let Some(c) = space::read_moved_camera(query, &self.home_camera(), &mut issues) {
+            self.camera = Some(c);
         }
         space::read_seed(query, &mut self.seed, &mut issues);
         issues

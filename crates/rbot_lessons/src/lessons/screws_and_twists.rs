@@ -25,12 +25,15 @@ use rbot_scene::glam::Vec3;
 use rbot_scene::palette::Palette;
 use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle, Viewport3d};
 
-use crate::exercise::{ExerciseState, Feedback};
-use crate::format;
+use crate::exercise::{ExerciseState, Feedback, list_exercise_ui, parse_numbers};
+use crate::format::{self, compact};
+use crate::layout::{self, SidePanel};
 use crate::space::{
     self, SEED_KEY, SplitMix64, ground_and_world_frame, matrix_grid, v3, vector_edit, vector_text,
 };
-use crate::url_state::{ParamIssue, Query, format_list, format_number, parse_list, parse_number};
+use crate::url_state::{
+    ParamIssue, Query, format_list, format_number, read_flag, read_number, read_vec3,
+};
 use crate::widgets::{Notice, notice_ui, value_row};
 use crate::{Chapter, Lesson};
 
@@ -268,35 +271,6 @@ pub fn check_pitch_answer(inst: &Instance, answer: Option<f64>) -> Feedback {
             }
         }
     }
-}
-
-/// A vector written compactly for a prompt: `(1, -2, 0.5)`.
-pub(crate) fn compact(v: &[f64]) -> String {
-    format!(
-        "({})",
-        v.iter()
-            .map(|x| format_number(*x, 3))
-            .collect::<Vec<_>>()
-            .join(", ")
-    )
-}
-
-/// Reads a list of numbers separated by commas, semicolons or spaces (brackets allowed).
-pub fn parse_numbers(input: &str) -> Option<Vec<f64>> {
-    let cleaned: String = input
-        .chars()
-        .map(|c| if "[]();,".contains(c) { ' ' } else { c })
-        .collect();
-    let values: Option<Vec<f64>> = cleaned
-        .split_whitespace()
-        .map(|p| {
-            p.replace('−', "-")
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-        })
-        .collect();
-    values.filter(|v| !v.is_empty())
 }
 
 /// Reads a pitch: a number, or `∞` / `inf` / `infinity` (`Some(None)`).
@@ -1079,58 +1053,6 @@ fn perpendicular(d: &Vector3<f64>) -> Vector3<f64> {
     d.cross(&other).normalize()
 }
 
-/// An exercise answered by typing text (a list of numbers, or a pitch): prompt, text box labelled
-/// `name =`, "Check" button, verdict.
-pub(crate) fn list_exercise_ui(
-    ui: &mut Ui,
-    title: &str,
-    prompt: &str,
-    name: &str,
-    state: &mut ExerciseState,
-    check: impl FnOnce(&str) -> Feedback,
-) {
-    ui.group(|ui| {
-        ui.set_width(ui.available_width());
-        ui.label(RichText::new(format!("Exercise {title}")).strong());
-        ui.label(prompt);
-        let mut submitted = false;
-        ui.horizontal(|ui| {
-            let name = ui.label(format!("{name} ="));
-            let edit = ui
-                .add(
-                    egui::TextEdit::singleline(&mut state.input)
-                        .char_limit(80)
-                        .desired_width(200.0)
-                        .hint_text("answer"),
-                )
-                .labelled_by(name.id);
-            if edit.changed() {
-                state.feedback = None;
-            }
-            if edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
-                submitted = true;
-            }
-            if ui.button(format!("Check {title}")).clicked() {
-                submitted = true;
-            }
-        });
-        if submitted {
-            state.feedback = Some(check(&state.input));
-        }
-        if let Some(f) = &state.feedback {
-            let (text, color) = match f {
-                Feedback::Correct(t) => (
-                    format!("✔ Correct. {t}"),
-                    egui::Color32::from_rgb(60, 170, 90),
-                ),
-                Feedback::Incorrect(t) => (format!("✘ Not yet. {t}"), ui.visuals().warn_fg_color),
-                Feedback::Invalid(t) => (format!("? {t}"), ui.visuals().error_fg_color),
-            };
-            ui.label(RichText::new(text).color(color));
-        }
-    });
-}
-
 impl Lesson for ScrewsAndTwists {
     fn id(&self) -> &'static str {
         ID
@@ -1151,45 +1073,37 @@ impl Lesson for ScrewsAndTwists {
 
     fn ui(&mut self, ui: &mut Ui) {
         let report = self.report();
-        let wide = ui.available_width() >= 780.0;
-        if wide {
-            egui::Panel::left("st_side")
-                .resizable(true)
-                .default_size(400.0)
-                .min_size(320.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("st_side_scroll")
-                        .show(ui, |ui| {
-                            self.side_ui(ui, report.as_ref().map_err(|e| *e));
-                            self.lower_ui(ui, report.as_ref().ok());
-                        });
-                });
-            egui::CentralPanel::no_frame().show(ui, |ui| {
+        layout::two_pane(
+            ui,
+            self,
+            "st",
+            &SidePanel::at_least(400.0, 320.0),
+            |l, ui| {
+                l.side_ui(ui, report.as_ref().map_err(|e| *e));
+                l.lower_ui(ui, report.as_ref().ok());
+            },
+            |l, ui, ()| {
                 let avail = ui.available_size();
                 let view = EVec2::new(avail.x, (avail.y * 0.55).max(260.0));
-                self.scene_ui(ui, report.as_ref().ok(), view);
+                l.scene_ui(ui, report.as_ref().ok(), view);
                 egui::ScrollArea::vertical()
                     .id_salt("st_values_scroll")
                     .show(ui, |ui| match &report {
-                        Ok(r) => self.values_ui(ui, r, true),
+                        Ok(r) => l.values_ui(ui, r, true),
                         Err(e) => Self::error_ui(ui, *e),
                     });
-            });
-        } else {
-            egui::ScrollArea::vertical()
-                .id_salt("st_narrow_scroll")
-                .show(ui, |ui| {
-                    self.side_ui(ui, report.as_ref().map_err(|e| *e));
-                    let width = ui.available_width();
-                    let view = EVec2::new(width, (0.8 * width).clamp(220.0, 420.0));
-                    self.scene_ui(ui, report.as_ref().ok(), view);
-                    if let Ok(r) = &report {
-                        self.values_ui(ui, r, false);
-                    }
-                    self.lower_ui(ui, report.as_ref().ok());
-                });
-        }
+            },
+            |l, ui| {
+                l.side_ui(ui, report.as_ref().map_err(|e| *e));
+                let width = ui.available_width();
+                let view = EVec2::new(width, (0.8 * width).clamp(220.0, 420.0));
+                l.scene_ui(ui, report.as_ref().ok(), view);
+                if let Ok(r) = &report {
+                    l.values_ui(ui, r, false);
+                }
+                l.lower_ui(ui, report.as_ref().ok());
+            },
+        );
     }
 
     fn step(&mut self, dt_secs: f64) -> bool {
@@ -1253,58 +1167,74 @@ impl Lesson for ScrewsAndTwists {
     fn apply_query(&mut self, query: &Query) -> Vec<ParamIssue> {
         self.reset();
         let mut issues = Vec::new();
-        let mut vector = |key: &str, limit: f64, what: &str, target: &mut [f64; 3]| {
-            if let Some(v) = query.get(key) {
-                match parse_list(v, 3, -limit..=limit) {
-                    Ok(x) => target.copy_from_slice(&x),
-                    Err(e) => issues.push(ParamIssue::new(key, v, format!("{what}: {e}"))),
-                }
-            }
-        };
-        vector("q", POINT_LIMIT, "point on the axis (m)", &mut self.q);
-        vector("s", DIRECTION_LIMIT, "axis direction", &mut self.s);
-        vector(
+        read_vec3(
+            query,
+            "q",
+            -POINT_LIMIT..=POINT_LIMIT,
+            "point on the axis (m)",
+            &mut self.q,
+            &mut issues,
+        );
+        read_vec3(
+            query,
+            "s",
+            -DIRECTION_LIMIT..=DIRECTION_LIMIT,
+            "axis direction",
+            &mut self.s,
+            &mut issues,
+        );
+        read_vec3(
+            query,
             "m",
-            WRENCH_LIMIT,
+            -WRENCH_LIMIT..=WRENCH_LIMIT,
             "moment of the wrench (N·m)",
             &mut self.moment,
+            &mut issues,
         );
-        vector(
+        read_vec3(
+            query,
             "f",
-            WRENCH_LIMIT,
+            -WRENCH_LIMIT..=WRENCH_LIMIT,
             "force of the wrench (N)",
             &mut self.force,
+            &mut issues,
         );
-        let mut number = |key: &str, range: RangeInclusive<f64>, what: &str, target: &mut f64| {
-            if let Some(v) = query.get(key) {
-                match parse_number(v, range) {
-                    Ok(x) => *target = x,
-                    Err(e) => issues.push(ParamIssue::new(key, v, format!("{what}: {e}"))),
-                }
-            }
-        };
-        number("h", PITCH_RANGE, "pitch (m/rad)", &mut self.h);
-        number(
+        read_number(
+            query,
+            "h",
+            PITCH_RANGE,
+            "pitch (m/rad)",
+            &mut self.h,
+            &mut issues,
+        );
+        read_number(
+            query,
             "theta",
             THETA_RANGE_DEG,
             "angle (degrees)",
             &mut self.theta_deg,
+            &mut issues,
         );
-        number("d", DISTANCE_RANGE, "distance (m)", &mut self.distance);
-        number("t", TIME_RANGE, "animation time", &mut self.t);
-        if let Some(v) = query.get("inf") {
-            match v {
-                "1" | "true" => self.infinite = true,
-                "0" | "false" => self.infinite = false,
-                _ => issues.push(ParamIssue::new("inf", v, "must be 0 or 1")),
-            }
-        }
+        read_number(
+            query,
+            "d",
+            DISTANCE_RANGE,
+            "distance (m)",
+            &mut self.distance,
+            &mut issues,
+        );
+        read_number(
+            query,
+            "t",
+            TIME_RANGE,
+            "animation time",
+            &mut self.t,
+            &mut issues,
+        );
+        read_flag(query, "inf", &mut self.infinite, &mut issues);
         space::read_seed(query, &mut self.seed, &mut issues);
-        if let Some(v) = query.get("cam") {
-            match space::camera_from_param(v) {
-                Ok(c) => self.camera = c,
-                Err(e) => issues.push(e),
-            }
+        if let Some(c) = space::read_camera(query, &mut issues) {
+            self.camera = c;
         }
         issues
     }
@@ -1346,11 +1276,6 @@ mod tests {
         assert_eq!(parse_pitch(" INF "), Some(None));
         assert_eq!(parse_pitch("0.5"), Some(Some(0.5)));
         assert_eq!(parse_pitch("x"), None);
-        assert_eq!(
-            parse_numbers("[0, 0, 1; 0 −3 2]"),
-            Some(vec![0.0, 0.0, 1.0, 0.0, -3.0, 2.0])
-        );
-        assert_eq!(parse_numbers("1, a"), None);
     }
 
     #[test]
