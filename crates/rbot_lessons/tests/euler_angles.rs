@@ -6,55 +6,20 @@
     reason = "the values shown are compared exactly on purpose"
 )]
 
+mod common;
+
+use common::{click, from_url, harness, harness_with, shown};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::{By, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use rbot_core::rotation::{EulerOrder, euler_to_matrix, matrix_to_euler};
 use rbot_lessons::Lesson as _;
 use rbot_lessons::lessons::euler_angles::EulerAngles;
-use rbot_test_support::{NARROW, WIDE, harness_builder};
-
-fn harness_with(size: egui::Vec2, lesson: EulerAngles) -> Harness<'static, EulerAngles> {
-    harness_builder(size).build_ui_state(
-        |ui, lesson: &mut EulerAngles| {
-            egui::CentralPanel::default().show(ui, |ui| lesson.ui(ui));
-        },
-        lesson,
-    )
-}
-
-fn harness() -> Harness<'static, EulerAngles> {
-    harness_with(WIDE, EulerAngles::default())
-}
-
-fn from_url(url: &str) -> EulerAngles {
-    let mut lesson = EulerAngles::default();
-    let (query, issues) = rbot_lessons::Query::parse(url);
-    assert!(issues.is_empty(), "{issues:?}");
-    let issues = lesson.apply_query(&query);
-    assert!(issues.is_empty(), "{url}: {issues:?}");
-    lesson
-}
-
-fn shown(h: &Harness<'_, EulerAngles>, name: &str) -> String {
-    h.get(By::new().role(Role::Label).predicate(move |node| {
-        node.labelled_by()
-            .any(|label| label.value().as_deref() == Some(name))
-    }))
-    .value()
-    .unwrap_or_else(|| panic!("{name} has a value"))
-}
-
-fn click(h: &mut Harness<'_, EulerAngles>, label: &str) {
-    h.get_by_label(label).scroll_to_me();
-    h.run();
-    h.get_by_label(label).click();
-    h.run();
-}
+use rbot_test_support::{NARROW, WIDE, drag};
 
 #[test]
 fn default_readings_show_both_solutions_and_both_quaternions() {
-    let mut h = harness();
+    let mut h = harness::<EulerAngles>();
     h.run();
     assert_eq!(shown(&h, "ZYZ solution 1"), "(30.0°, 45.0°, 60.0°)");
     assert_eq!(shown(&h, "ZYZ solution 2"), "(-150.0°, -45.0°, -120.0°)");
@@ -80,7 +45,7 @@ fn default_readings_show_both_solutions_and_both_quaternions() {
 
 #[test]
 fn beta_zero_locks_the_sum_and_beta_pi_the_difference() {
-    let mut h = harness();
+    let mut h = harness::<EulerAngles>();
     h.run();
     h.get_by_role_and_label(Role::Slider, "β (about y)")
         .set_value_accesskit(0.0);
@@ -97,7 +62,7 @@ fn beta_zero_locks_the_sum_and_beta_pi_the_difference() {
 
 #[test]
 fn sliding_along_the_family_keeps_the_matrix() {
-    let mut h = harness_with(WIDE, from_url("angles=30,0,60"));
+    let mut h = harness_with(from_url::<EulerAngles>("angles=30,0,60"), WIDE);
     h.run();
     let r = h.state().matrix();
     h.get_by_role_and_label(Role::Slider, "slide along the family")
@@ -115,7 +80,7 @@ fn sliding_along_the_family_keeps_the_matrix() {
 
 #[test]
 fn go_to_gimbal_lock_and_switch_order_keeping_r() {
-    let mut h = harness();
+    let mut h = harness::<EulerAngles>();
     h.run();
     click(&mut h, "Go to gimbal lock");
     assert_eq!(h.state().angles()[1], 0.0);
@@ -141,33 +106,9 @@ fn go_to_gimbal_lock_and_switch_order_keeping_r() {
     assert_eq!(query[0], ("order".to_owned(), "zyx".to_owned()));
 }
 
-fn drag(h: &mut Harness<'_, EulerAngles>, from: egui::Pos2, to: egui::Pos2) {
-    h.hover_at(from);
-    h.run();
-    h.event(egui::Event::PointerButton {
-        pos: from,
-        button: egui::PointerButton::Primary,
-        pressed: true,
-        modifiers: egui::Modifiers::NONE,
-    });
-    h.run();
-    for k in 1..=6 {
-        let t = k as f32 / 6.0;
-        h.hover_at(from + (to - from) * t);
-        h.run();
-    }
-    h.event(egui::Event::PointerButton {
-        pos: to,
-        button: egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: egui::Modifiers::NONE,
-    });
-    h.run();
-}
-
 #[test]
 fn dragging_the_body_turns_it_and_the_angles_follow() {
-    let mut h = harness();
+    let mut h = harness::<EulerAngles>();
     h.run();
     let before = h.state().matrix();
     let view = h.get_by_role(Role::Canvas).rect();
@@ -185,6 +126,18 @@ fn dragging_the_body_turns_it_and_the_angles_follow() {
     assert!((euler_to_matrix(EulerOrder::Zyz, a) - after).norm() < 1e-12);
 }
 
+fn fresh_answers(h: &mut Harness<'_, EulerAngles>) {
+    let seed = h.state().seed();
+    let mut l = EulerAngles::default();
+    let (q, _) = rbot_lessons::Query::parse(&format!("seed={seed}"));
+    assert!(
+        l.apply_query(&q).is_empty(),
+        "a seed from the lesson is valid"
+    );
+    *h.state_mut() = l;
+    h.run();
+}
+
 fn answer(h: &mut Harness<'_, EulerAngles>, deg: [f64; 3]) {
     for (name, v) in ["α", "β", "γ"].iter().zip(deg) {
         let node = h.get_by_role_and_label(Role::TextInput, name);
@@ -198,21 +151,9 @@ fn answer(h: &mut Harness<'_, EulerAngles>, deg: [f64; 3]) {
     click(h, "Check angles");
 }
 
-fn fresh_answers(h: &mut Harness<'_, EulerAngles>) {
-    let seed = h.state().seed();
-    let mut l = EulerAngles::default();
-    let (q, _) = rbot_lessons::Query::parse(&format!("seed={seed}"));
-    assert!(
-        l.apply_query(&q).is_empty(),
-        "a seed from the lesson is valid"
-    );
-    *h.state_mut() = l;
-    h.run();
-}
-
 #[test]
 fn the_exercise_accepts_either_solution_and_angles_mod_360_and_hints_otherwise() {
-    let mut h = harness();
+    let mut h = harness::<EulerAngles>();
     h.run();
     let task = h.state().task();
     let d = matrix_to_euler(task.order, &task.matrix);
@@ -243,11 +184,11 @@ fn the_exercise_accepts_either_solution_and_angles_mod_360_and_hints_otherwise()
 fn at_a_singular_instance_any_family_member_is_accepted() {
     let seed = (1..500)
         .find(|s| {
-            let t = from_url(&format!("seed={s}")).task();
+            let t = from_url::<EulerAngles>(&format!("seed={s}")).task();
             matrix_to_euler(t.order, &t.matrix).is_singular()
         })
         .expect("a singular instance");
-    let mut h = harness_with(WIDE, from_url(&format!("seed={seed}")));
+    let mut h = harness_with(from_url::<EulerAngles>(&format!("seed={seed}")), WIDE);
     h.run();
     let task = h.state().task();
     let lock = *matrix_to_euler(task.order, &task.matrix)
@@ -262,13 +203,13 @@ fn at_a_singular_instance_any_family_member_is_accepted() {
 
 #[test]
 fn new_exercise_draws_another_seed_and_links_reproduce_it() {
-    let mut h = harness();
+    let mut h = harness::<EulerAngles>();
     h.run();
     click(&mut h, "New exercise");
     let seed = h.state().seed();
     assert_ne!(seed, 1);
     let link = rbot_lessons::url_state::encode(&h.state().to_query());
-    assert_eq!(from_url(&link).task(), h.state().task());
+    assert_eq!(from_url::<EulerAngles>(&link).task(), h.state().task());
 }
 
 #[test]
@@ -286,14 +227,14 @@ fn bad_links_give_issues() {
 /// Gimbal lock in ZYZ: two rings in one plane, the family and the warnings.
 #[test]
 fn gimbal_lock_snapshot() {
-    let mut h = harness_with(WIDE, from_url("angles=40,0,-10"));
+    let mut h = harness_with(from_url::<EulerAngles>("angles=40,0,-10"), WIDE);
     h.run();
     h.snapshot("lessons/euler_angles_gimbal_lock");
 }
 
 #[test]
 fn narrow_layout_has_the_view_and_the_sliders() {
-    let mut h = harness_with(NARROW, EulerAngles::default());
+    let mut h = harness_with(EulerAngles::default(), NARROW);
     h.run();
     h.get_by_role(Role::Canvas);
     h.get_by_role_and_label(Role::Slider, "α (about z)");

@@ -6,63 +6,20 @@
     reason = "values read back from a URL or set by a slider are compared exactly on purpose"
 )]
 
+mod common;
+
+use common::{click, from_url, harness, harness_with, scroll_to, shown};
 use egui::accesskit::Role;
-use egui_kittest::Harness;
-use egui_kittest::kittest::{By, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use rbot_core::se3;
 use rbot_lessons::Lesson as _;
 use rbot_lessons::lessons::homogeneous_transforms::{HW8_POINT, HomogeneousTransforms};
 use rbot_lessons::space::vector_text;
-use rbot_test_support::{NARROW, WIDE, harness_builder};
-
-fn harness_with(
-    lesson: HomogeneousTransforms,
-    size: egui::Vec2,
-) -> Harness<'static, HomogeneousTransforms> {
-    harness_builder(size).build_ui_state(
-        |ui, lesson: &mut HomogeneousTransforms| {
-            egui::CentralPanel::default().show(ui, |ui| lesson.ui(ui));
-        },
-        lesson,
-    )
-}
-
-fn harness() -> Harness<'static, HomogeneousTransforms> {
-    harness_with(HomogeneousTransforms::default(), WIDE)
-}
-
-fn from_url(url: &str) -> HomogeneousTransforms {
-    let mut lesson = HomogeneousTransforms::default();
-    let (query, issues) = rbot_lessons::Query::parse(url);
-    assert!(issues.is_empty(), "{issues:?}");
-    let issues = lesson.apply_query(&query);
-    assert!(issues.is_empty(), "{url}: {issues:?}");
-    lesson
-}
-
-fn shown(h: &Harness<'_, HomogeneousTransforms>, name: &str) -> String {
-    h.get(By::new().role(Role::Label).predicate(move |node| {
-        node.labelled_by()
-            .any(|label| label.value().as_deref() == Some(name))
-    }))
-    .value()
-    .unwrap_or_else(|| panic!("{name} has a value"))
-}
-
-fn scroll_to(h: &mut Harness<'_, HomogeneousTransforms>, label: &str) {
-    h.get_by_label(label).scroll_to_me();
-    h.run();
-}
-
-fn click(h: &mut Harness<'_, HomogeneousTransforms>, label: &str) {
-    scroll_to(h, label);
-    h.get_by_label(label).click();
-    h.run();
-}
+use rbot_test_support::{NARROW, WIDE};
 
 #[test]
 fn moving_a_frame_slider_moves_the_point_coordinates_and_the_inverse_checks_out() {
-    let mut h = harness();
+    let mut h = harness::<HomogeneousTransforms>();
     h.run();
     // Frame {3} is selected: its θ slider is the one on screen.
     h.get_by_role_and_label(Role::Slider, "θ")
@@ -83,7 +40,7 @@ fn moving_a_frame_slider_moves_the_point_coordinates_and_the_inverse_checks_out(
 
 #[test]
 fn homework_8_shows_q0_in_every_frame() {
-    let mut h = harness();
+    let mut h = harness::<HomogeneousTransforms>();
     h.run();
     click(&mut h, "Homework 8");
     assert_eq!(h.state().frames().len(), 6);
@@ -103,7 +60,7 @@ fn homework_8_shows_q0_in_every_frame() {
 
 #[test]
 fn points_move_with_the_translation_and_vectors_do_not() {
-    let mut h = harness();
+    let mut h = harness::<HomogeneousTransforms>();
     h.run();
     scroll_to(&mut h, "difference");
     let lesson = h.state();
@@ -114,7 +71,7 @@ fn points_move_with_the_translation_and_vectors_do_not() {
 
 #[test]
 fn the_order_of_the_factors_matters_and_inverses_map_back() {
-    let mut h = harness();
+    let mut h = harness::<HomogeneousTransforms>();
     h.run();
     scroll_to(&mut h, "inverses back");
     let diff: f64 = shown(&h, "‖reversed − g‖").parse().unwrap();
@@ -124,7 +81,7 @@ fn the_order_of_the_factors_matters_and_inverses_map_back() {
 
 #[test]
 fn the_checker_rejects_the_lab_matrix_and_accepts_the_half_turn() {
-    let mut h = harness();
+    let mut h = harness::<HomogeneousTransforms>();
     h.run();
     click(&mut h, "Lab (3.4.28)");
     scroll_to(&mut h, "matrix");
@@ -144,7 +101,7 @@ fn the_checker_rejects_the_lab_matrix_and_accepts_the_half_turn() {
 
 #[test]
 fn typed_matrices_get_clear_messages() {
-    let mut h = harness();
+    let mut h = harness::<HomogeneousTransforms>();
     h.run();
     for (text, message) in [
         ("1 0\n0 1", "Only 2 rows"),
@@ -174,7 +131,7 @@ fn the_exercise_accepts_the_answer_within_tolerance_and_hints_otherwise() {
         (format!("{:.3} {:.3} {:.3}", a.x + 1.0, a.y, a.z), false),
         ("1, 2".to_owned(), false),
     ] {
-        let mut h = harness();
+        let mut h = harness::<HomogeneousTransforms>();
         h.run();
         scroll_to(&mut h, "coordinates");
         let input = h.get_by_label("coordinates");
@@ -194,7 +151,7 @@ fn the_exercise_accepts_the_answer_within_tolerance_and_hints_otherwise() {
             );
         }
     }
-    let mut h = harness();
+    let mut h = harness::<HomogeneousTransforms>();
     h.run();
     let before = h.state().seed();
     click(&mut h, "New exercise");
@@ -215,7 +172,7 @@ fn homework_8_snapshot() {
 /// The checker with the notes' lab matrix in the narrow layout (scrolled to it).
 #[test]
 fn lab_matrix_narrow_snapshot() {
-    let mut h = harness_with(from_url("rev=1&vec=1"), NARROW);
+    let mut h = harness_with(from_url::<HomogeneousTransforms>("rev=1&vec=1"), NARROW);
     h.run();
     h.get_by_label_contains("Erratum (3.4.28) lab")
         .scroll_to_me();

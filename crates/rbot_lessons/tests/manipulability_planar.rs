@@ -6,43 +6,18 @@
     reason = "the values shown are compared exactly on purpose"
 )]
 
+mod common;
+
+use common::{click, from_url, harness, harness_with, shown};
 use egui::accesskit::Role;
-use egui_kittest::Harness;
-use egui_kittest::kittest::{By, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use rbot_lessons::Lesson as _;
 use rbot_lessons::lessons::manipulability_planar::{ManipulabilityPlanar, Robot};
-use rbot_test_support::{WIDE, harness_builder};
-
-fn harness() -> Harness<'static, ManipulabilityPlanar> {
-    harness_builder(WIDE).build_ui_state(
-        |ui, lesson: &mut ManipulabilityPlanar| {
-            egui::CentralPanel::default().show(ui, |ui| lesson.ui(ui));
-        },
-        ManipulabilityPlanar::default(),
-    )
-}
-
-/// The text of the value shown next to `name` in a values table (a label labelled by the name).
-fn shown(h: &Harness<'_, ManipulabilityPlanar>, name: &str) -> String {
-    h.get(By::new().role(Role::Label).predicate(move |node| {
-        node.labelled_by()
-            .any(|label| label.value().as_deref() == Some(name))
-    }))
-    .value()
-    .unwrap_or_else(|| panic!("{name} has a value"))
-}
-
-/// Scrolls a button into view and clicks it with the pointer.
-fn click(h: &mut Harness<'_, ManipulabilityPlanar>, label: &str) {
-    h.get_by_label(label).scroll_to_me();
-    h.run();
-    h.get_by_label(label).click();
-    h.run();
-}
+use rbot_test_support::WIDE;
 
 #[test]
 fn moving_the_elbow_slider_to_zero_shows_a_singular_configuration() {
-    let mut h = harness();
+    let mut h = harness::<ManipulabilityPlanar>();
     h.run();
     assert!(
         h.query_by_label_contains("Singular configuration")
@@ -71,7 +46,7 @@ fn moving_the_elbow_slider_to_zero_shows_a_singular_configuration() {
 
 #[test]
 fn two_link_arm_at_a_right_angle_has_unit_measure() {
-    let mut h = harness();
+    let mut h = harness::<ManipulabilityPlanar>();
     h.run();
     h.get_by_label("2R arm").click();
     h.run();
@@ -104,7 +79,7 @@ fn two_link_arm_at_a_right_angle_has_unit_measure() {
 
 #[test]
 fn slider_angles_are_degrees_and_the_state_radians() {
-    let mut h = harness();
+    let mut h = harness::<ManipulabilityPlanar>();
     h.run();
     h.get_by_role_and_label(Role::Slider, "θ1")
         .set_value_accesskit(45.0);
@@ -124,7 +99,7 @@ fn slider_angles_are_degrees_and_the_state_radians() {
 
 #[test]
 fn exercise_two_accepts_the_right_measure_and_rejects_a_wrong_one() {
-    let mut h = harness();
+    let mut h = harness::<ManipulabilityPlanar>();
     h.run();
     h.get_by_label("w").scroll_to_me();
     h.run();
@@ -150,7 +125,7 @@ fn exercise_two_accepts_the_right_measure_and_rejects_a_wrong_one() {
 
 #[test]
 fn exercise_three_checks_the_pose_on_the_sliders() {
-    let mut h = harness();
+    let mut h = harness::<ManipulabilityPlanar>();
     h.run();
     click(&mut h, "Check 3");
     h.get_by_label_contains("not singular");
@@ -170,16 +145,8 @@ fn exercise_three_checks_the_pose_on_the_sliders() {
 /// is a segment, the force ellipse is unbounded along the arm, the red arrows mark the lost direction.
 #[test]
 fn singular_pose_snapshot() {
-    let mut lesson = ManipulabilityPlanar::default();
-    let (query, issues) = rbot_lessons::Query::parse("robot=3r&q=90,0,0&ellipse=both&fscale=0.8");
-    assert!(issues.is_empty());
-    assert!(lesson.apply_query(&query).is_empty());
-    let mut h = harness_builder(WIDE).build_ui_state(
-        |ui, lesson: &mut ManipulabilityPlanar| {
-            egui::CentralPanel::default().show(ui, |ui| lesson.ui(ui));
-        },
-        lesson,
-    );
+    let lesson = from_url::<ManipulabilityPlanar>("robot=3r&q=90,0,0&ellipse=both&fscale=0.8");
+    let mut h = harness_with(lesson, WIDE);
     h.run();
     h.get_by_label_contains("Singular configuration");
     h.snapshot("lessons/manipulability_planar_singular");
@@ -187,7 +154,7 @@ fn singular_pose_snapshot() {
 
 #[test]
 fn the_errata_panel_checks_the_notes_at_the_current_pose() {
-    let mut h = harness();
+    let mut h = harness::<ManipulabilityPlanar>();
     h.run();
     let header = "Errata in the notes, §4.5 (checked live)";
     h.get_by_label(header).scroll_to_me();

@@ -7,61 +7,15 @@
     reason = "the values shown are compared exactly on purpose"
 )]
 
+mod common;
+
+use common::{answer, click, from_url, harness_with, shown};
 use egui::accesskit::Role;
-use egui_kittest::Harness;
-use egui_kittest::kittest::{By, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use rbot_lessons::Lesson as _;
 use rbot_lessons::Query;
 use rbot_lessons::lessons::rigid_body_velocity::{Instance, RigidBodyVelocity, TwistFrame};
-use rbot_test_support::{NARROW, WIDE, harness_builder};
-
-fn harness_with(
-    lesson: RigidBodyVelocity,
-    size: egui::Vec2,
-) -> Harness<'static, RigidBodyVelocity> {
-    harness_builder(size).build_ui_state(
-        |ui, lesson: &mut RigidBodyVelocity| {
-            egui::CentralPanel::default().show(ui, |ui| lesson.ui(ui));
-        },
-        lesson,
-    )
-}
-
-fn from_url(url: &str) -> RigidBodyVelocity {
-    let mut lesson = RigidBodyVelocity::default();
-    let (q, issues) = Query::parse(url);
-    assert!(issues.is_empty(), "{issues:?}");
-    let issues = lesson.apply_query(&q);
-    assert!(issues.is_empty(), "{url}: {issues:?}");
-    lesson
-}
-
-fn shown(h: &Harness<'_, RigidBodyVelocity>, name: &str) -> String {
-    h.get(By::new().role(Role::Label).predicate(move |node| {
-        node.labelled_by()
-            .any(|label| label.value().as_deref() == Some(name))
-    }))
-    .value()
-    .unwrap_or_else(|| panic!("{name} has a value"))
-}
-
-fn click(h: &mut Harness<'_, RigidBodyVelocity>, label: &str) {
-    h.get_by_label(label).scroll_to_me();
-    h.run();
-    h.get_by_label(label).click();
-    h.run();
-}
-
-fn answer(h: &mut Harness<'_, RigidBodyVelocity>, name: &str, text: &str, check: &str) {
-    let field = format!("{name} =");
-    h.get_by_label(&field).scroll_to_me();
-    h.run();
-    let input = h.get_by_label(&field);
-    input.focus();
-    input.type_text(text);
-    h.run();
-    click(h, check);
-}
+use rbot_test_support::{NARROW, WIDE, drag};
 
 #[test]
 fn homework_12_preset_shows_equal_twists_and_the_point_velocity() {
@@ -178,26 +132,7 @@ fn dragging_the_point_moves_it_on_the_body() {
         view.min.y + (1.0 - ndc.y) * 0.5 * view.height(),
     );
     let to = at + egui::vec2(40.0, -20.0);
-    h.hover_at(at);
-    h.run();
-    h.event(egui::Event::PointerButton {
-        pos: at,
-        button: egui::PointerButton::Primary,
-        pressed: true,
-        modifiers: egui::Modifiers::NONE,
-    });
-    h.run();
-    for k in 1..=6 {
-        h.hover_at(at + (to - at) * (k as f32 / 6.0));
-        h.run();
-    }
-    h.event(egui::Event::PointerButton {
-        pos: to,
-        button: egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: egui::Modifiers::NONE,
-    });
-    h.run();
+    drag(&mut h, at, to);
     let after = h.state().point();
     assert!((after - before).norm() > 0.1, "{before} → {after}");
     let q = h.state().to_query();
@@ -217,13 +152,13 @@ fn exercise_one_accepts_v_s_and_hints_on_v_b() {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let mut h = harness_with(from_url("seed=5"), WIDE);
+    let mut h = harness_with(from_url::<RigidBodyVelocity>("seed=5"), WIDE);
     h.run();
     answer(&mut h, "V_s", &text(inst.body.as_slice()), "Check 1");
     if inst.spatial() != inst.body {
         h.get_by_label_contains("Not yet.");
     }
-    let mut h = harness_with(from_url("seed=5"), WIDE);
+    let mut h = harness_with(from_url::<RigidBodyVelocity>("seed=5"), WIDE);
     h.run();
     answer(&mut h, "V_s", &text(inst.spatial().as_slice()), "Check 1");
     h.get_by_label_contains("✔ Correct.");
@@ -232,11 +167,11 @@ fn exercise_one_accepts_v_s_and_hints_on_v_b() {
 #[test]
 fn exercise_two_accepts_the_speed() {
     let inst = Instance::from_seed(3);
-    let mut h = harness_with(from_url("seed=3"), WIDE);
+    let mut h = harness_with(from_url::<RigidBodyVelocity>("seed=3"), WIDE);
     h.run();
     answer(&mut h, "speed", &format!("{:.3}", inst.speed()), "Check 2");
     h.get_by_label_contains("✔ Correct.");
-    let mut h = harness_with(from_url("seed=3"), WIDE);
+    let mut h = harness_with(from_url::<RigidBodyVelocity>("seed=3"), WIDE);
     h.run();
     answer(&mut h, "speed", "-1", "Check 2");
     h.get_by_label_contains("never negative");
@@ -244,7 +179,7 @@ fn exercise_two_accepts_the_speed() {
 
 #[test]
 fn zero_axis_gives_a_message() {
-    let mut h = harness_with(from_url("axis=0,0,0"), WIDE);
+    let mut h = harness_with(from_url::<RigidBodyVelocity>("axis=0,0,0"), WIDE);
     h.run();
     assert!(
         h.get_all_by_label_contains("The rotation axis of T0 is the zero vector")
@@ -300,7 +235,7 @@ fn bad_url_parameters_are_reported() {
 #[test]
 fn homework_12_narrow_snapshot() {
     let mut h = harness_with(
-        from_url("w=1,0,0&v=0,0,0&angle=0&p0=0,0,0&pt=0,1,0&t=1"),
+        from_url::<RigidBodyVelocity>("w=1,0,0&v=0,0,0&angle=0&p0=0,0,0&pt=0,1,0&t=1"),
         NARROW,
     );
     h.run();
@@ -312,7 +247,7 @@ fn homework_12_narrow_snapshot() {
 #[test]
 fn space_frame_snapshot() {
     let mut h = harness_with(
-        from_url("frame=space&w=0,0,0.8&v=0,-0.4,0.15&t=3&pt=0.3,-0.2,0.1"),
+        from_url::<RigidBodyVelocity>("frame=space&w=0,0,0.8&v=0,-0.4,0.15&t=3&pt=0.3,-0.2,0.1"),
         WIDE,
     );
     h.run();

@@ -6,59 +6,18 @@
     reason = "values read back from a URL or set by a slider are compared exactly on purpose"
 )]
 
+mod common;
+
+use common::{click, from_url, harness, harness_with, scroll_to, shown};
 use egui::accesskit::Role;
-use egui_kittest::Harness;
-use egui_kittest::kittest::{By, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use rbot_lessons::Lesson as _;
 use rbot_lessons::lessons::rodrigues::{ExerciseInstance, Rodrigues};
-use rbot_test_support::{NARROW, WIDE, harness_builder};
-
-fn harness_with(lesson: Rodrigues, size: egui::Vec2) -> Harness<'static, Rodrigues> {
-    harness_builder(size).build_ui_state(
-        |ui, lesson: &mut Rodrigues| {
-            egui::CentralPanel::default().show(ui, |ui| lesson.ui(ui));
-        },
-        lesson,
-    )
-}
-
-fn harness() -> Harness<'static, Rodrigues> {
-    harness_with(Rodrigues::default(), WIDE)
-}
-
-fn from_url(url: &str) -> Rodrigues {
-    let mut lesson = Rodrigues::default();
-    let (query, issues) = rbot_lessons::Query::parse(url);
-    assert!(issues.is_empty(), "{issues:?}");
-    let issues = lesson.apply_query(&query);
-    assert!(issues.is_empty(), "{url}: {issues:?}");
-    lesson
-}
-
-/// The text of the value shown next to `name` in a values table.
-fn shown(h: &Harness<'_, Rodrigues>, name: &str) -> String {
-    h.get(By::new().role(Role::Label).predicate(move |node| {
-        node.labelled_by()
-            .any(|label| label.value().as_deref() == Some(name))
-    }))
-    .value()
-    .unwrap_or_else(|| panic!("{name} has a value"))
-}
-
-fn scroll_to(h: &mut Harness<'_, Rodrigues>, label: &str) {
-    h.get_by_label(label).scroll_to_me();
-    h.run();
-}
-
-fn click(h: &mut Harness<'_, Rodrigues>, label: &str) {
-    scroll_to(h, label);
-    h.get_by_label(label).click();
-    h.run();
-}
+use rbot_test_support::{NARROW, WIDE};
 
 #[test]
 fn the_theta_slider_is_in_degrees_and_the_log_recovers_it() {
-    let mut h = harness();
+    let mut h = harness::<Rodrigues>();
     h.run();
     h.get_by_role_and_label(Role::Slider, "θ")
         .set_value_accesskit(90.0);
@@ -101,7 +60,7 @@ fn the_theta_slider_is_in_degrees_and_the_log_recovers_it() {
 
 #[test]
 fn more_series_terms_shrink_the_error() {
-    let mut h = harness();
+    let mut h = harness::<Rodrigues>();
     h.run();
     let slider = "N";
     h.get_by_role_and_label(Role::Slider, slider)
@@ -125,7 +84,7 @@ fn more_series_terms_shrink_the_error() {
 
 #[test]
 fn a_zero_axis_gets_a_message_and_no_numbers() {
-    let mut h = harness();
+    let mut h = harness::<Rodrigues>();
     h.run();
     click(&mut h, "zero");
     h.get_by_label_contains("The axis is the zero vector");
@@ -141,7 +100,7 @@ fn a_zero_axis_gets_a_message_and_no_numbers() {
 
 #[test]
 fn the_branches_near_zero_and_near_pi_are_explained() {
-    let mut h = harness();
+    let mut h = harness::<Rodrigues>();
     h.run();
     click(&mut h, "179°");
     scroll_to(&mut h, "branch");
@@ -168,7 +127,7 @@ fn exercise_one_accepts_theta_and_its_equivalents_and_hints_otherwise() {
         (format!("{:.1}", 360.0 - deg), true),
         (format!("{:.1}", deg + 20.0), false),
     ] {
-        let mut h = harness();
+        let mut h = harness::<Rodrigues>();
         h.run();
         scroll_to(&mut h, "θ in degrees");
         let input = h.get_by_label("θ in degrees");
@@ -191,7 +150,7 @@ fn exercise_one_accepts_theta_and_its_equivalents_and_hints_otherwise() {
 
 #[test]
 fn exercise_two_checks_the_controls_and_new_exercise_changes_the_seed() {
-    let mut h = harness();
+    let mut h = harness::<Rodrigues>();
     h.run();
     click(&mut h, "Check 2");
     h.get_by_label_contains("Not yet.");
@@ -215,7 +174,7 @@ fn exercise_two_checks_the_controls_and_new_exercise_changes_the_seed() {
 
 #[test]
 fn a_link_reproduces_the_state() {
-    let lesson = from_url("axis=0,0,2&theta=-120&n=7&seed=42");
+    let lesson = from_url::<Rodrigues>("axis=0,0,2&theta=-120&n=7&seed=42");
     assert_eq!(lesson.axis(), [0.0, 0.0, 2.0]);
     assert_eq!(lesson.theta_deg(), -120.0);
     assert_eq!(lesson.terms(), 7);
@@ -230,7 +189,7 @@ fn a_link_reproduces_the_state() {
 /// The half turn about x (θ = 180°, the delicate branch of the logarithm), in the wide layout.
 #[test]
 fn half_turn_snapshot() {
-    let mut h = harness_with(from_url("axis=1,0,0&theta=180&n=10"), WIDE);
+    let mut h = harness_with(from_url::<Rodrigues>("axis=1,0,0&theta=180&n=10"), WIDE);
     h.run();
     h.get_by_label_contains("θ ≈ 180°").scroll_to_me();
     h.run();
@@ -240,7 +199,7 @@ fn half_turn_snapshot() {
 /// A zero axis in the narrow layout: the message instead of matrices.
 #[test]
 fn zero_axis_narrow_snapshot() {
-    let mut h = harness_with(from_url("axis=0,0,0"), NARROW);
+    let mut h = harness_with(from_url::<Rodrigues>("axis=0,0,0"), NARROW);
     h.run();
     h.get_by_label_contains("The axis is the zero vector");
     h.snapshot("lessons/rodrigues_zero_axis_narrow");

@@ -6,62 +6,23 @@
     reason = "the values shown are compared exactly on purpose"
 )]
 
+mod common;
+
+use common::{click, from_url, harness, harness_with, shown};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::{By, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use rbot_core::rotation::{Axis, ElementaryRotation, Frame, compose};
 use rbot_lessons::Lesson as _;
 use rbot_lessons::lessons::rotation_composition::{
     RotationComposition, angle_between, as_current_axes, as_fixed_axes, factor_order,
     frames_swapped, reversed,
 };
-use rbot_test_support::{NARROW, WIDE, harness_builder};
-
-fn harness_with(
-    size: egui::Vec2,
-    lesson: RotationComposition,
-) -> Harness<'static, RotationComposition> {
-    harness_builder(size).build_ui_state(
-        |ui, lesson: &mut RotationComposition| {
-            egui::CentralPanel::default().show(ui, |ui| lesson.ui(ui));
-        },
-        lesson,
-    )
-}
-
-fn harness() -> Harness<'static, RotationComposition> {
-    harness_with(WIDE, RotationComposition::default())
-}
-
-fn from_url(url: &str) -> RotationComposition {
-    let mut lesson = RotationComposition::default();
-    let (query, issues) = rbot_lessons::Query::parse(url);
-    assert!(issues.is_empty(), "{issues:?}");
-    let issues = lesson.apply_query(&query);
-    assert!(issues.is_empty(), "{url}: {issues:?}");
-    lesson
-}
-
-/// The text of the value shown next to `name` (a label labelled by the name).
-fn shown(h: &Harness<'_, RotationComposition>, name: &str) -> String {
-    h.get(By::new().role(Role::Label).predicate(move |node| {
-        node.labelled_by()
-            .any(|label| label.value().as_deref() == Some(name))
-    }))
-    .value()
-    .unwrap_or_else(|| panic!("{name} has a value"))
-}
-
-fn click(h: &mut Harness<'_, RotationComposition>, label: &str) {
-    h.get_by_label(label).scroll_to_me();
-    h.run();
-    h.get_by_label(label).click();
-    h.run();
-}
+use rbot_test_support::{NARROW, WIDE};
 
 #[test]
 fn the_default_is_the_notes_example_written_in_multiplication_order() {
-    let mut h = harness();
+    let mut h = harness::<RotationComposition>();
     h.run();
     h.get_by_label("R₂ = R_x(45°) · R_z(30°)");
     h.get_by_role(Role::Canvas);
@@ -72,7 +33,7 @@ fn the_default_is_the_notes_example_written_in_multiplication_order() {
 
 #[test]
 fn a_fixed_axis_step_goes_to_the_left_and_the_scrubber_shows_partial_products() {
-    let mut h = harness();
+    let mut h = harness::<RotationComposition>();
     h.run();
     // Make step 2 a fixed-axis turn: its matrix moves in front.
     let n = h.get_all_by_label("fixed").count();
@@ -108,7 +69,7 @@ fn a_fixed_axis_step_goes_to_the_left_and_the_scrubber_shows_partial_products() 
 
 #[test]
 fn add_move_and_remove_steps() {
-    let mut h = harness();
+    let mut h = harness::<RotationComposition>();
     h.run();
     click(&mut h, "Add step");
     assert_eq!(h.state().steps().len(), 3);
@@ -150,7 +111,7 @@ fn add_move_and_remove_steps() {
 
 #[test]
 fn reversing_the_order_changes_the_result_but_swapping_the_frames_restores_it() {
-    let mut h = harness();
+    let mut h = harness::<RotationComposition>();
     h.run();
     h.get_by_label("Reverse order: compare side by side")
         .click();
@@ -185,12 +146,12 @@ fn reversing_the_order_changes_the_result_but_swapping_the_frames_restores_it() 
 
 #[test]
 fn fixed_steps_equal_current_steps_in_reverse_for_every_list() {
-    let s = from_url("steps=xf30,yc-20,zf40,xc90,yf15");
+    let s = from_url::<RotationComposition>("steps=xf30,yc-20,zf40,xc90,yf15");
     let steps = s.steps();
     assert!((compose(&as_current_axes(steps)) - compose(steps)).norm() < 1e-14);
     assert!((compose(&as_fixed_axes(steps)) - compose(steps)).norm() < 1e-14);
     // All fixed: the same turns about current axes in reverse order.
-    let fixed = from_url("steps=xf30,yf-20,zf40");
+    let fixed = from_url::<RotationComposition>("steps=xf30,yf-20,zf40");
     let mut current = reversed(fixed.steps());
     for s in &mut current {
         s.frame = Frame::Current;
@@ -201,7 +162,7 @@ fn fixed_steps_equal_current_steps_in_reverse_for_every_list() {
 
 #[test]
 fn play_animates_step_by_step() {
-    let mut h = harness();
+    let mut h = harness::<RotationComposition>();
     h.run();
     click(&mut h, "Play");
     assert!(h.state().is_playing());
@@ -227,7 +188,7 @@ fn check_build(h: &mut Harness<'_, RotationComposition>) {
 
 #[test]
 fn exercise_one_accepts_the_sequence_and_its_equivalent_and_hints_otherwise() {
-    let mut h = harness();
+    let mut h = harness::<RotationComposition>();
     h.run();
     let task = h.state().build_task();
     h.state_mut().set_steps(&frames_swapped(&task));
@@ -247,7 +208,7 @@ fn exercise_one_accepts_the_sequence_and_its_equivalent_and_hints_otherwise() {
 
 #[test]
 fn exercise_two_accepts_the_right_product_only_and_new_exercise_redraws() {
-    let mut h = harness();
+    let mut h = harness::<RotationComposition>();
     h.run();
     let choices = h.state().product_choices();
     let task = h.state().product_task();
@@ -277,11 +238,14 @@ fn exercise_two_accepts_the_right_product_only_and_new_exercise_redraws() {
 
 #[test]
 fn a_link_reproduces_the_exercise() {
-    let a = from_url("seed=4242");
-    let b = from_url("seed=4242");
+    let a = from_url::<RotationComposition>("seed=4242");
+    let b = from_url::<RotationComposition>("seed=4242");
     assert_eq!(a.build_task(), b.build_task());
     assert_eq!(a.product_choices(), b.product_choices());
-    assert_ne!(a.build_task(), from_url("seed=4243").build_task());
+    assert_ne!(
+        a.build_task(),
+        from_url::<RotationComposition>("seed=4243").build_task()
+    );
 }
 
 #[test]
@@ -298,15 +262,15 @@ fn bad_links_give_issues() {
 /// arc, and the reversed frame beside it.
 #[test]
 fn reverse_snapshot() {
-    let lesson = from_url("steps=xf30,yf20,zf40&at=2&reverse=1&goal=0");
-    let mut h = harness_with(WIDE, lesson);
+    let lesson = from_url::<RotationComposition>("steps=xf30,yf20,zf40&at=2&reverse=1&goal=0");
+    let mut h = harness_with(lesson, WIDE);
     h.run();
     h.snapshot("lessons/rotation_composition_reverse");
 }
 
 #[test]
 fn narrow_layout_shows_the_view_and_the_steps() {
-    let mut h = harness_with(NARROW, RotationComposition::default());
+    let mut h = harness_with(RotationComposition::default(), NARROW);
     h.run();
     h.get_by_role(Role::Canvas);
     h.get_by_label("R₂ = R_x(45°) · R_z(30°)");

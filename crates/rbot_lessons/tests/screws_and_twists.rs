@@ -6,68 +6,20 @@
     reason = "the values shown are compared exactly on purpose"
 )]
 
+mod common;
+
+use common::{answer, click, from_url, harness, harness_with, shown};
 use egui::accesskit::Role;
-use egui_kittest::Harness;
-use egui_kittest::kittest::{By, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use rbot_core::screw::{Pitch, Twist};
 use rbot_lessons::Lesson as _;
 use rbot_lessons::Query;
 use rbot_lessons::lessons::screws_and_twists::{Instance, ScrewsAndTwists};
-use rbot_test_support::{NARROW, WIDE, harness_builder};
-
-fn harness_with(lesson: ScrewsAndTwists, size: egui::Vec2) -> Harness<'static, ScrewsAndTwists> {
-    harness_builder(size).build_ui_state(
-        |ui, lesson: &mut ScrewsAndTwists| {
-            egui::CentralPanel::default().show(ui, |ui| lesson.ui(ui));
-        },
-        lesson,
-    )
-}
-
-fn harness() -> Harness<'static, ScrewsAndTwists> {
-    harness_with(ScrewsAndTwists::default(), WIDE)
-}
-
-fn from_url(url: &str) -> ScrewsAndTwists {
-    let mut lesson = ScrewsAndTwists::default();
-    let (q, issues) = Query::parse(url);
-    assert!(issues.is_empty(), "{issues:?}");
-    let issues = lesson.apply_query(&q);
-    assert!(issues.is_empty(), "{url}: {issues:?}");
-    lesson
-}
-
-/// The text of the value shown next to `name` (a label labelled by the name).
-fn shown(h: &Harness<'_, ScrewsAndTwists>, name: &str) -> String {
-    h.get(By::new().role(Role::Label).predicate(move |node| {
-        node.labelled_by()
-            .any(|label| label.value().as_deref() == Some(name))
-    }))
-    .value()
-    .unwrap_or_else(|| panic!("{name} has a value"))
-}
-
-fn click(h: &mut Harness<'_, ScrewsAndTwists>, label: &str) {
-    h.get_by_label(label).scroll_to_me();
-    h.run();
-    h.get_by_label(label).click();
-    h.run();
-}
-
-fn answer(h: &mut Harness<'_, ScrewsAndTwists>, name: &str, text: &str, check: &str) {
-    let field = format!("{name} =");
-    h.get_by_label(&field).scroll_to_me();
-    h.run();
-    let input = h.get_by_label(&field);
-    input.focus();
-    input.type_text(text);
-    h.run();
-    click(h, check);
-}
+use rbot_test_support::{NARROW, WIDE};
 
 #[test]
 fn default_screw_shows_its_twist_pitch_and_axis() {
-    let mut h = harness();
+    let mut h = harness::<ScrewsAndTwists>();
     h.run();
     // Axis through the origin along z with h = 0.2: S = [0, 0, 1; 0, 0, 0.2].
     assert_eq!(shown(&h, "ω"), "(   0.000,    0.000,    1.000)");
@@ -79,7 +31,7 @@ fn default_screw_shows_its_twist_pitch_and_axis() {
 
 #[test]
 fn pitch_slider_and_presets_change_the_screw() {
-    let mut h = harness();
+    let mut h = harness::<ScrewsAndTwists>();
     h.run();
     h.get_by_role_and_label(Role::Slider, "h")
         .set_value_accesskit(0.5);
@@ -108,7 +60,7 @@ fn pitch_slider_and_presets_change_the_screw() {
 
 #[test]
 fn an_offset_axis_has_a_moment_and_a_closest_point() {
-    let mut h = harness_with(from_url("q=1,2,0&s=0,0,2&h=0"), WIDE);
+    let mut h = harness_with(from_url::<ScrewsAndTwists>("q=1,2,0&s=0,0,2&h=0"), WIDE);
     h.run();
     // ŝ = z, q = (1, 2, 0): v = q × ŝ = (2, −1, 0); the moment q × ŝ is the same.
     assert_eq!(shown(&h, "v"), "(   2.000,   -1.000,    0.000)");
@@ -119,7 +71,7 @@ fn an_offset_axis_has_a_moment_and_a_closest_point() {
 
 #[test]
 fn zero_direction_gives_a_message_not_nan() {
-    let mut h = harness_with(from_url("s=0,0,0"), WIDE);
+    let mut h = harness_with(from_url::<ScrewsAndTwists>("s=0,0,0"), WIDE);
     h.run();
     assert!(
         h.get_all_by_label_contains("The direction s is the zero vector")
@@ -131,7 +83,7 @@ fn zero_direction_gives_a_message_not_nan() {
 
 #[test]
 fn play_animates_and_the_time_slider_pauses() {
-    let mut h = harness();
+    let mut h = harness::<ScrewsAndTwists>();
     h.run();
     click(&mut h, "Play");
     assert!(h.state().is_playing());
@@ -150,7 +102,7 @@ fn play_animates_and_the_time_slider_pauses() {
 
 #[test]
 fn wrench_presets_show_reciprocity() {
-    let mut h = harness();
+    let mut h = harness::<ScrewsAndTwists>();
     h.run();
     click(&mut h, "Force ⊥ through the axis");
     assert_eq!(shown(&h, "Fᵀ S = m·ω + f·v"), "0");
@@ -166,7 +118,7 @@ fn wrench_presets_show_reciprocity() {
 
 #[test]
 fn exercise_one_accepts_the_unit_screw_and_hints_on_the_flipped_one() {
-    let lesson = from_url("seed=7");
+    let lesson = from_url::<ScrewsAndTwists>("seed=7");
     let inst = Instance::from_seed(7);
     let s = inst.screw().unwrap();
     let text = |v: &[f64]| {
@@ -195,18 +147,21 @@ fn exercise_two_accepts_the_pitch_or_infinity() {
     let finite = (0..200)
         .find(|&k| !Twist(Instance::from_seed(k).twist).pitch().is_infinite())
         .unwrap();
-    let mut h = harness_with(from_url(&format!("seed={infinite}")), WIDE);
+    let mut h = harness_with(
+        from_url::<ScrewsAndTwists>(&format!("seed={infinite}")),
+        WIDE,
+    );
     h.run();
     answer(&mut h, "h", "∞", "Check 2");
     h.get_by_label_contains("✔ Correct.");
-    let mut h = harness_with(from_url(&format!("seed={finite}")), WIDE);
+    let mut h = harness_with(from_url::<ScrewsAndTwists>(&format!("seed={finite}")), WIDE);
     h.run();
     answer(&mut h, "h", "inf", "Check 2");
     h.get_by_label_contains("Not yet.");
     let Pitch::Finite(p) = Twist(Instance::from_seed(finite).twist).pitch() else {
         unreachable!()
     };
-    let mut h = harness_with(from_url(&format!("seed={finite}")), WIDE);
+    let mut h = harness_with(from_url::<ScrewsAndTwists>(&format!("seed={finite}")), WIDE);
     h.run();
     answer(&mut h, "h", &format!("{p:.4}"), "Check 2");
     h.get_by_label_contains("✔ Correct.");
@@ -214,7 +169,7 @@ fn exercise_two_accepts_the_pitch_or_infinity() {
 
 #[test]
 fn new_exercise_draws_another_seed() {
-    let mut h = harness();
+    let mut h = harness::<ScrewsAndTwists>();
     h.run();
     let before = h.state().seed();
     click(&mut h, "New exercise");
@@ -259,7 +214,7 @@ fn bad_url_parameters_are_reported() {
 #[test]
 fn pure_translation_snapshot() {
     let mut h = harness_with(
-        from_url("s=1,-1,0.5&inf=1&d=2.5&t=0.6&m=0,0,1&f=0,0,0"),
+        from_url::<ScrewsAndTwists>("s=1,-1,0.5&inf=1&d=2.5&t=0.6&m=0,0,1&f=0,0,0"),
         WIDE,
     );
     h.run();
@@ -271,7 +226,7 @@ fn pure_translation_snapshot() {
 #[test]
 fn pure_rotation_narrow_snapshot() {
     let mut h = harness_with(
-        from_url("q=0.5,0.5,0&h=0&theta=120&f=1,0,0&m=0,0,-0.5"),
+        from_url::<ScrewsAndTwists>("q=0.5,0.5,0&h=0&theta=120&f=1,0,0&m=0,0,-0.5"),
         NARROW,
     );
     h.run();
@@ -281,7 +236,7 @@ fn pure_rotation_narrow_snapshot() {
 
 #[test]
 fn the_erratum_panel_checks_the_plucker_moment_live() {
-    let mut h = harness_with(from_url("q=1,2,0&h=0.5"), WIDE);
+    let mut h = harness_with(from_url::<ScrewsAndTwists>("q=1,2,0&h=0.5"), WIDE);
     h.run();
     click(&mut h, "About the notes: erratum (3.1.1b)");
     h.get_by_label_contains("Q = S5 − pS2");

@@ -7,7 +7,7 @@ use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable as _;
 use glam::{Affine3A, Mat3, Quat, Vec3};
 use rbot_scene::view3d::{OrbitCamera, PickId, PickShape, Scene3d, TriadStyle, Viewport3d};
-use rbot_test_support::harness_builder;
+use rbot_test_support::{drag, harness_builder};
 
 const HANDLE: PickId = PickId(7);
 
@@ -167,30 +167,6 @@ fn screen_of(h: &egui_kittest::Harness<'_, State>, p: Vec3) -> egui::Pos2 {
         rect.min.x + (ndc.x + 1.0) * 0.5 * rect.width(),
         rect.min.y + (1.0 - ndc.y) * 0.5 * rect.height(),
     )
-}
-
-fn drag(h: &mut egui_kittest::Harness<'_, State>, from: egui::Pos2, to: egui::Pos2) {
-    h.hover_at(from);
-    h.run();
-    h.event(egui::Event::PointerButton {
-        pos: from,
-        button: egui::PointerButton::Primary,
-        pressed: true,
-        modifiers: egui::Modifiers::NONE,
-    });
-    h.run();
-    for k in 1..=6 {
-        let t = k as f32 / 6.0;
-        h.hover_at(from + (to - from) * t);
-        h.run();
-    }
-    h.event(egui::Event::PointerButton {
-        pos: to,
-        button: egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: egui::Modifiers::NONE,
-    });
-    h.run();
 }
 
 #[test]

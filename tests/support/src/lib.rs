@@ -69,3 +69,29 @@ pub fn harness_builder<State>(size: egui::Vec2) -> HarnessBuilder<State> {
         .with_context_setup(rbot_scene::fonts::install)
         .renderer(lavapipe_renderer())
 }
+
+/// Drags the primary pointer button from `from` to `to` with real pointer events: hover, press, six
+/// intermediate moves (egui reports a drag only after a few points of movement), release.
+pub fn drag<State>(h: &mut Harness<'_, State>, from: egui::Pos2, to: egui::Pos2) {
+    h.hover_at(from);
+    h.run();
+    h.event(egui::Event::PointerButton {
+        pos: from,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.run();
+    for k in 1..=6_u8 {
+        let t = f32::from(k) / 6.0;
+        h.hover_at(from + (to - from) * t);
+        h.run();
+    }
+    h.event(egui::Event::PointerButton {
+        pos: to,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.run();
+}
