@@ -3,11 +3,11 @@
 //! link always reproduces the view it was copied from (including zoomed-in and far-panned cameras
 //! and angles written at full precision).
 
+mod common;
+
 use std::fmt::Write as _;
 
 use proptest::prelude::*;
-use rbot_lessons::Lesson as _;
-use rbot_lessons::Query;
 use rbot_lessons::lessons::manipulability_planar::{
     ANGLE_RANGE_DEG, FORCE_SCALE_RANGE, LENGTH_RANGE, ManipulabilityPlanar,
 };
@@ -46,23 +46,11 @@ fn state_query() -> impl Strategy<Value = String> {
         })
 }
 
-fn apply(query: &str) -> (ManipulabilityPlanar, usize) {
-    let (q, mut issues) = Query::parse(query);
-    let mut lesson = ManipulabilityPlanar::default();
-    issues.extend(lesson.apply_query(&q));
-    (lesson, issues.len())
-}
-
 proptest! {
     #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn written_queries_read_back_to_themselves(query in state_query()) {
-        let (lesson, issues) = apply(&query);
-        prop_assert_eq!(issues, 0, "an in-range URL is accepted: {}", query);
-        let written = rbot_lessons::url_state::encode(&lesson.to_query());
-        let (again, issues) = apply(&written);
-        prop_assert_eq!(issues, 0, "the app reads its own link: {}", written);
-        prop_assert_eq!(rbot_lessons::url_state::encode(&again.to_query()), written);
+        common::assert_round_trip::<ManipulabilityPlanar>(&query)?;
     }
 }

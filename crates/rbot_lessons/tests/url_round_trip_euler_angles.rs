@@ -1,12 +1,12 @@
 //! Property test of the URL contract for `euler_angles`: any state a URL can describe is written
 //! back to a query that reads back to itself with no issues.
 
+mod common;
+
 use std::fmt::Write as _;
 
 use proptest::prelude::*;
 use rbot_core::rotation::EulerOrder;
-use rbot_lessons::Lesson as _;
-use rbot_lessons::Query;
 use rbot_lessons::lessons::euler_angles::{ANGLE_RANGE_DEG, EulerAngles};
 
 fn state_query() -> impl Strategy<Value = String> {
@@ -29,23 +29,11 @@ fn state_query() -> impl Strategy<Value = String> {
         })
 }
 
-fn apply(query: &str) -> (EulerAngles, usize) {
-    let (q, mut issues) = Query::parse(query);
-    let mut lesson = EulerAngles::default();
-    issues.extend(lesson.apply_query(&q));
-    (lesson, issues.len())
-}
-
 proptest! {
     #![proptest_config(ProptestConfig { cases: 1000, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn written_queries_read_back_to_themselves(query in state_query()) {
-        let (lesson, issues) = apply(&query);
-        prop_assert_eq!(issues, 0, "an in-range URL is accepted: {}", query);
-        let written = rbot_lessons::url_state::encode(&lesson.to_query());
-        let (again, issues) = apply(&written);
-        prop_assert_eq!(issues, 0, "the app reads its own link: {}", written);
-        prop_assert_eq!(rbot_lessons::url_state::encode(&again.to_query()), written);
+        common::assert_round_trip::<EulerAngles>(&query)?;
     }
 }

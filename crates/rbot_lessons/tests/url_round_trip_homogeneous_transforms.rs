@@ -2,11 +2,11 @@
 //! (1 to 6 frames, any selection, point and frame, flags, matrix text, seed, camera), the query the
 //! lesson writes reads back without issues and to the same query.
 
+mod common;
+
 use std::fmt::Write as _;
 
 use proptest::prelude::*;
-use rbot_lessons::Lesson as _;
-use rbot_lessons::Query;
 use rbot_lessons::lessons::homogeneous_transforms::{
     ANGLE_RANGE_DEG, HomogeneousTransforms, MAX_FRAMES, OFFSET_LIMIT, POINT_LIMIT,
 };
@@ -82,23 +82,11 @@ fn state_query() -> impl Strategy<Value = String> {
         })
 }
 
-fn apply(query: &str) -> (HomogeneousTransforms, usize) {
-    let (q, mut issues) = Query::parse(query);
-    let mut lesson = HomogeneousTransforms::default();
-    issues.extend(lesson.apply_query(&q));
-    (lesson, issues.len())
-}
-
 proptest! {
     #![proptest_config(ProptestConfig { cases: 1000, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn written_queries_read_back_to_themselves(query in state_query()) {
-        let (lesson, issues) = apply(&query);
-        prop_assert_eq!(issues, 0, "an in-range URL is accepted: {}", query);
-        let written = rbot_lessons::url_state::encode(&lesson.to_query());
-        let (again, issues) = apply(&written);
-        prop_assert_eq!(issues, 0, "the app reads its own link: {}", written);
-        prop_assert_eq!(rbot_lessons::url_state::encode(&again.to_query()), written);
+        common::assert_round_trip::<HomogeneousTransforms>(&query)?;
     }
 }

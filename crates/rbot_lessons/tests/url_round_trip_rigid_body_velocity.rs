@@ -1,27 +1,24 @@
 //! Property test of the `Lesson` URL contract for `rigid_body_velocity`: for any state a URL can
 //! describe, the query the lesson writes reads back without issues and to the same query.
 
+mod common;
+
 use std::fmt::Write as _;
 
+use common::vec3_param;
 use proptest::prelude::*;
-use rbot_lessons::Lesson as _;
-use rbot_lessons::Query;
 use rbot_lessons::lessons::rigid_body_velocity::{
     ANGLE_RANGE_DEG, AXIS_LIMIT, POSITION_LIMIT, RigidBodyVelocity, TIME_RANGE, TWIST_LIMIT,
 };
 
-fn vec3(limit: f64) -> impl Strategy<Value = String> {
-    prop::array::uniform3(-limit..=limit).prop_map(|v| format!("{},{},{}", v[0], v[1], v[2]))
-}
-
 fn state_query() -> impl Strategy<Value = String> {
     (
         (
-            vec3(TWIST_LIMIT),
-            vec3(TWIST_LIMIT),
-            vec3(AXIS_LIMIT),
-            vec3(POSITION_LIMIT),
-            vec3(POSITION_LIMIT),
+            vec3_param(TWIST_LIMIT),
+            vec3_param(TWIST_LIMIT),
+            vec3_param(AXIS_LIMIT),
+            vec3_param(POSITION_LIMIT),
+            vec3_param(POSITION_LIMIT),
         ),
         (
             any::<bool>(),
@@ -48,23 +45,11 @@ fn state_query() -> impl Strategy<Value = String> {
         })
 }
 
-fn apply(query: &str) -> (RigidBodyVelocity, usize) {
-    let (q, mut issues) = Query::parse(query);
-    let mut lesson = RigidBodyVelocity::default();
-    issues.extend(lesson.apply_query(&q));
-    (lesson, issues.len())
-}
-
 proptest! {
     #![proptest_config(ProptestConfig { cases: 1000, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn written_queries_read_back_to_themselves(query in state_query()) {
-        let (lesson, issues) = apply(&query);
-        prop_assert_eq!(issues, 0, "an in-range URL is accepted: {}", query);
-        let written = rbot_lessons::url_state::encode(&lesson.to_query());
-        let (again, issues) = apply(&written);
-        prop_assert_eq!(issues, 0, "the app reads its own link: {}", written);
-        prop_assert_eq!(rbot_lessons::url_state::encode(&again.to_query()), written);
+        common::assert_round_trip::<RigidBodyVelocity>(&query)?;
     }
 }

@@ -1,19 +1,16 @@
 //! Property test of the `Lesson` URL contract for `screws_and_twists`: for any state a URL can
 //! describe, the query the lesson writes reads back without issues and to the same query.
 
+mod common;
+
 use std::fmt::Write as _;
 
+use common::vec3_param;
 use proptest::prelude::*;
-use rbot_lessons::Lesson as _;
-use rbot_lessons::Query;
 use rbot_lessons::lessons::screws_and_twists::{
     DIRECTION_LIMIT, DISTANCE_RANGE, PITCH_RANGE, POINT_LIMIT, ScrewsAndTwists, THETA_RANGE_DEG,
     TIME_RANGE, WRENCH_LIMIT,
 };
-
-fn vec3(limit: f64) -> impl Strategy<Value = String> {
-    prop::array::uniform3(-limit..=limit).prop_map(|v| format!("{},{},{}", v[0], v[1], v[2]))
-}
 
 fn range(r: &std::ops::RangeInclusive<f64>) -> std::ops::RangeInclusive<f64> {
     *r.start()..=*r.end()
@@ -22,10 +19,10 @@ fn range(r: &std::ops::RangeInclusive<f64>) -> std::ops::RangeInclusive<f64> {
 fn state_query() -> impl Strategy<Value = String> {
     (
         (
-            vec3(POINT_LIMIT),
-            vec3(DIRECTION_LIMIT),
-            vec3(WRENCH_LIMIT),
-            vec3(WRENCH_LIMIT),
+            vec3_param(POINT_LIMIT),
+            vec3_param(DIRECTION_LIMIT),
+            vec3_param(WRENCH_LIMIT),
+            vec3_param(WRENCH_LIMIT),
         ),
         (
             range(&PITCH_RANGE),
@@ -54,23 +51,11 @@ fn state_query() -> impl Strategy<Value = String> {
         })
 }
 
-fn apply(query: &str) -> (ScrewsAndTwists, usize) {
-    let (q, mut issues) = Query::parse(query);
-    let mut lesson = ScrewsAndTwists::default();
-    issues.extend(lesson.apply_query(&q));
-    (lesson, issues.len())
-}
-
 proptest! {
     #![proptest_config(ProptestConfig { cases: 1000, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn written_queries_read_back_to_themselves(query in state_query()) {
-        let (lesson, issues) = apply(&query);
-        prop_assert_eq!(issues, 0, "an in-range URL is accepted: {}", query);
-        let written = rbot_lessons::url_state::encode(&lesson.to_query());
-        let (again, issues) = apply(&written);
-        prop_assert_eq!(issues, 0, "the app reads its own link: {}", written);
-        prop_assert_eq!(rbot_lessons::url_state::encode(&again.to_query()), written);
+        common::assert_round_trip::<ScrewsAndTwists>(&query)?;
     }
 }
