@@ -61,15 +61,7 @@ pub fn numeric_exercise_ui(
                     .hint_text("answer"),
             );
             let edit = edit.labelled_by(ui.label(unit).id);
-            if edit.changed() {
-                state.feedback = None;
-            }
-            if edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
-                submitted = true;
-            }
-            if ui.button(format!("Check {title}")).clicked() {
-                submitted = true;
-            }
+            submitted = check_button(ui, &edit, state, title);
         });
         if submitted {
             state.feedback = Some(match parse_answer(&state.input) {
@@ -143,21 +135,29 @@ pub fn list_exercise_ui(
                         .hint_text("answer"),
                 )
                 .labelled_by(name.id);
-            if edit.changed() {
-                state.feedback = None;
-            }
-            if edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
-                submitted = true;
-            }
-            if ui.button(format!("Check {title}")).clicked() {
-                submitted = true;
-            }
+            submitted = check_button(ui, &edit, state, title);
         });
         if submitted {
             state.feedback = Some(check(&state.input));
         }
         feedback_ui(ui, state.feedback.as_ref());
     });
+}
+
+/// What follows an answer box `edit`: the verdict is cleared when the text changes, then the
+/// "Check `title`" button; `true` if the answer was submitted (Enter in the box, or the button).
+fn check_button(
+    ui: &mut Ui,
+    edit: &egui::Response,
+    state: &mut ExerciseState,
+    title: &str,
+) -> bool {
+    if edit.changed() {
+        state.feedback = None;
+    }
+    let entered = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+    let clicked = ui.button(format!("Check {title}")).clicked();
+    entered || clicked
 }
 
 fn feedback_ui(ui: &mut Ui, feedback: Option<&Feedback>) {
