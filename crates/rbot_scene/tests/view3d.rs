@@ -267,3 +267,72 @@ fn pick_shapes_are_found_by_ray() {
     );
     assert_eq!(s.pick(&cam.ray(glam::Vec2::new(0.9, 0.9), 1.0)), None);
 }
+
+/// Sends the touch `phase` of two fingers at `a` and `b`.
+fn two_fingers(
+    h: &mut egui_kittest::Harness<'_, State>,
+    phase: egui::TouchPhase,
+    a: egui::Pos2,
+    b: egui::Pos2,
+) {
+    for (id, pos) in [(1, a), (2, b)] {
+        h.event(egui::Event::Touch {
+            device_id: egui::TouchDeviceId(1),
+            id: egui::TouchId(id),
+            phase,
+            pos,
+            force: None,
+        });
+    }
+    h.run();
+}
+
+#[test]
+fn pinching_zooms_and_two_finger_dragging_pans() {
+    let mut h = harness();
+    h.run();
+    let c = h.get_by_role(Role::Canvas).rect().center();
+    h.hover_at(c);
+    h.run();
+    let off = egui::vec2(40.0, 0.0);
+    two_fingers(&mut h, egui::TouchPhase::Start, c - off, c + off);
+    for k in 1..=5 {
+        let spread = off * (1.0 + 0.2 * k as f32);
+        two_fingers(&mut h, egui::TouchPhase::Move, c - spread, c + spread);
+    }
+    let zoomed = h.state().camera;
+    assert!(
+        zoomed.distance < home().distance * 0.6,
+        "spreading two fingers to twice their distance zooms in: {zoomed:?}"
+    );
+    assert!(
+        (zoomed.target - home().target).length() < 0.02,
+        "a symmetric pinch hardly pans: {zoomed:?}"
+    );
+    let spread = off * 2.0;
+    let shift = egui::vec2(0.0, 30.0);
+    for k in 1..=3 {
+        let d = shift * k as f32;
+        two_fingers(
+            &mut h,
+            egui::TouchPhase::Move,
+            c - spread + d,
+            c + spread + d,
+        );
+    }
+    two_fingers(
+        &mut h,
+        egui::TouchPhase::End,
+        c - spread + shift * 3.0,
+        c + spread + shift * 3.0,
+    );
+    let panned = h.state().camera;
+    assert!(
+        (panned.target - zoomed.target).length() > 0.05,
+        "moving both fingers pans: {zoomed:?} → {panned:?}"
+    );
+    assert!(
+        (panned.yaw - home().yaw).abs() < 1e-6,
+        "two fingers never orbit"
+    );
+}
