@@ -206,3 +206,60 @@ fn on_a_narrow_screen_the_index_opens_on_demand() {
         1
     );
 }
+
+/// The rectangles of the text labels the app shows now (AccessKit `Label` nodes with a value), with
+/// their text.
+fn label_rects(h: &Harness<'_, RbotApp>) -> Vec<(String, egui::Rect)> {
+    use egui_kittest::kittest::By;
+    h.query_all(
+        By::new().predicate(|n| {
+            n.role() == Role::Label && n.value().is_some_and(|v| !v.trim().is_empty())
+        }),
+    )
+    .map(|n| {
+        (
+            n.accesskit_node().value().unwrap_or_default().to_owned(),
+            n.rect(),
+        )
+    })
+    .collect()
+}
+
+/// In the full app at a common laptop size (1200 × 800, the lesson index open) and as a narrow
+/// embedded widget, no two pieces of text of any lesson overlap: side-by-side columns must fall back
+/// to one column when they do not fit, rather than write over each other or run off the window.
+#[test]
+fn no_lesson_writes_text_over_text_at_laptop_width() {
+    for (size, extra) in [(egui::vec2(1200.0, 800.0), ""), (NARROW, "&embed=1")] {
+        for lesson in rbot_lessons::all_lessons() {
+            check_no_overlap(&format!("lesson={}{extra}", lesson.id()), size);
+        }
+    }
+}
+
+fn check_no_overlap(query: &str, size: egui::Vec2) {
+    {
+        let lesson = query;
+        let (mut h, _) = app(query, size);
+        h.run();
+        let labels = label_rects(&h);
+        assert!(labels.len() > 10, "{lesson}: the lesson shows text");
+        let window = egui::Rect::from_min_size(egui::Pos2::ZERO, size);
+        for (i, (a_text, a)) in labels.iter().enumerate() {
+            // Visible text stays inside the window horizontally (vertical overflow scrolls).
+            if a.min.y < window.max.y && a.max.y > 0.0 {
+                assert!(
+                    a.max.x <= window.max.x + 1.0,
+                    "{lesson}: “{a_text}” runs off the right edge ({a:?})"
+                );
+            }
+            for (b_text, b) in &labels[i + 1..] {
+                let overlap = a.intersect(*b);
+                assert!(
+                    !(overlap.width() > 2.0 && overlap.height() > 2.0),
+                    "{lesson}: “{a_text}” {a:?} overlaps “{b_text}” {b:?}"
+                );
+            }
+        }
+    }
+}

@@ -357,7 +357,7 @@ impl Lesson for ErrataLesson {
                 );
                 ui.add_space(4.0);
                 let (ok, all) = self.summary_counts();
-                ui.horizontal(|ui| {
+                ui.horizontal_wrapped(|ui| {
                     ui.label(
                         RichText::new(format!(
                             "{ok} of {all} corrections hold at every one of {BATCH} random \

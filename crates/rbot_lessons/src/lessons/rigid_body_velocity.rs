@@ -556,7 +556,8 @@ impl RigidBodyVelocity {
                 );
             });
         };
-        if two_columns {
+        // Side by side only where both fit (each needs about 310 points for its vectors).
+        if two_columns && ui.available_width() >= 640.0 {
             ui.columns(2, |cols| {
                 spatial(&mut cols[0]);
                 body(&mut cols[1]);

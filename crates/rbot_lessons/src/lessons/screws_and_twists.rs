@@ -536,7 +536,9 @@ impl ScrewsAndTwists {
     }
 
     fn values_ui(&self, ui: &mut Ui, r: &Report, two_columns: bool) {
-        if two_columns {
+        // Side by side only where both columns fit (each needs about 330 points for its vectors),
+        // e.g. not in the app at 1200 px with the lesson index open.
+        if two_columns && ui.available_width() >= 660.0 {
             ui.columns(2, |cols| {
                 self.twist_values_ui(&mut cols[0], r);
                 self.motion_values_ui(&mut cols[1], r);
