@@ -218,7 +218,7 @@ fn label_rects(h: &Harness<'_, RbotApp>) -> Vec<(String, egui::Rect)> {
     )
     .map(|n| {
         (
-            n.accesskit_node().value().unwrap_or_default().to_owned(),
+            n.accesskit_node().value().unwrap_or_default(),
             n.rect(),
         )
     })
