@@ -6,7 +6,8 @@
 //!   profile (opt-level 3, like criterion) and once with the release profile the app ships
 //!   (opt-level "z"); a table of native versus wasm with the ratios,
 //! - the release `.wasm` size, raw and gzip -9,
-//! - navigation → first rendered frame in headless Chromium, median of 5 (tests/e2e/first-frame.mjs).
+//! - navigation → first rendered frame in headless Chromium, median of 5, for a 2D and a 3D lesson,
+//!   and frames per second while orbiting a 3D view (tests/e2e/first-frame.mjs).
 //!
 //! `--no-criterion` reuses criterion's last estimates (target/criterion); `--no-site` skips the web
 //! build, its size and the first-frame time.
@@ -68,7 +69,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
         "| release wasm, gzip -9 | {:.2} MB ({gz} bytes) |",
         gz as f64 / 1e6
     );
-    if let Some(line) = out.lines().find(|l| l.starts_with("first-frame")) {
+    for line in out
+        .lines()
+        .filter(|l| l.starts_with("first-frame") || l.starts_with("drag-fps"))
+    {
         println!("| {line} |");
     }
     Ok(())

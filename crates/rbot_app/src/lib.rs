@@ -67,6 +67,9 @@ pub struct HostFlags {
     pub frames: u64,
     /// Called once, at the end of the first frame's UI pass (just before it is painted).
     pub on_first_frame: Option<Box<dyn FnOnce()>>,
+    /// Milliseconds of CPU the previous frame took in the app (eframe's `cpu_usage`: the UI pass,
+    /// tessellation and handing the frame to the GPU), `NaN` until known — for the benchmarks.
+    pub last_frame_cpu_ms: f32,
 }
 
 /// The rbot app: lesson index and current lesson.
@@ -108,7 +111,10 @@ impl RbotApp {
             on_query_change,
             show_index: true,
             show_index_narrow: false,
-            flags: Rc::default(),
+            flags: Rc::new(RefCell::new(HostFlags {
+                last_frame_cpu_ms: f32::NAN,
+                ..HostFlags::default()
+            })),
         };
         app.apply_query(&query);
         app.last_query = app.query();
@@ -472,7 +478,9 @@ fn theme_ui(ui: &mut Ui) {
 }
 
 impl eframe::App for RbotApp {
-    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        self.flags.borrow_mut().last_frame_cpu_ms =
+            frame.info().cpu_usage.map_or(f32::NAN, |s| s * 1000.0);
         self.frame_ui(ui);
     }
 }

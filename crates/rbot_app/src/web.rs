@@ -223,6 +223,15 @@ impl WebHandle {
             .map_or(0, |f| u32::try_from(f.borrow().frames).unwrap_or(u32::MAX))
     }
 
+    /// Milliseconds of CPU the app spent on the previous frame (UI pass, tessellation, submitting the
+    /// GPU work; not the browser's rasterization), `NaN` before the second frame.
+    pub fn last_frame_cpu_ms(&self) -> f32 {
+        self.flags
+            .borrow()
+            .as_ref()
+            .map_or(f32::NAN, |f| f.borrow().last_frame_cpu_ms)
+    }
+
     /// `performance.now()` (ms since navigation) at the end of the first frame's UI pass, just before
     /// it is painted; `NaN` until then.
     pub fn first_frame_ms(&self) -> f64 {
