@@ -26,6 +26,8 @@ const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 const PREFERRED_SAMPLES: u32 = 4;
 /// How many views keep their GPU targets alive at once (least recently drawn is dropped).
 const MAX_CACHED_VIEWS: usize = 8;
+/// A view not drawn during this many paint-callback preparations (of any view) loses its targets.
+const STALE_AFTER_PREPARES: u64 = 32;
 
 const INSTANCE_FLOATS: usize = 32;
 const LINE_FLOATS: usize = 12;
@@ -415,6 +417,10 @@ impl Shared {
         if let Some(view) = self.views.get_mut(&id) {
             view.last_used = clock;
         }
+        // Free the targets of views that stopped drawing (a lesson left, a view scrolled away): a
+        // view at 4× MSAA on a high-density screen holds tens of megabytes of GPU memory.
+        self.views
+            .retain(|k, v| *k == id || clock - v.last_used <= STALE_AFTER_PREPARES);
     }
 
     fn create_targets(
