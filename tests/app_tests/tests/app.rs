@@ -216,12 +216,7 @@ fn label_rects(h: &Harness<'_, RbotApp>) -> Vec<(String, egui::Rect)> {
             n.role() == Role::Label && n.value().is_some_and(|v| !v.trim().is_empty())
         }),
     )
-    .map(|n| {
-        (
-            n.accesskit_node().value().unwrap_or_default(),
-            n.rect(),
-        )
-    })
+    .map(|n| (n.accesskit_node().value().unwrap_or_default(), n.rect()))
     .collect()
 }
 
