@@ -11,8 +11,11 @@
 //!
 //! - [`view3d`]: the 3D viewport — a wgpu renderer inside egui (paint callbacks, its own depth buffer
 //!   and 4× MSAA), an orbit camera, lit meshes, triads, lines, a ground grid, labels and picking.
+//! - [`cell_grid`]: a grid of coloured cells (occupancy grids, C-spaces) drawn as one texture in a 2D
+//!   view, with hover and painting by drag.
 //! - [`convert`]: the one place where the core's `f64` becomes the renderer's `f32` (2D and 3D).
 
+pub mod cell_grid;
 pub mod convert;
 pub mod fonts;
 pub mod palette;

@@ -5,7 +5,8 @@
 //! (pixels per world unit), a flip of `y` (screens grow downwards) and a translation. Aspect ratio is
 //! always 1:1, so circles stay circles and an ellipse's shape on screen is its true shape.
 //!
-//! Input: drag with the primary button to pan, pinch or ctrl/⌘ + scroll to zoom about the pointer,
+//! Input: drag with the primary (unless turned off), middle or secondary button to pan, pinch or
+//! ctrl/⌘ + scroll to zoom about the pointer,
 //! double-click (or the ⟲ button) to return to the lesson's home view. Plain scrolling is left to the
 //! page so that a view embedded in a long lesson does not trap the scroll wheel.
 
@@ -85,6 +86,7 @@ pub struct View2d<'a> {
     home: Camera2d,
     size: EVec2,
     background: Option<Color32>,
+    primary_pans: bool,
 }
 
 /// What happened in a [`View2d`] this frame.
@@ -105,7 +107,16 @@ impl<'a> View2d<'a> {
             home,
             size: EVec2::new(400.0, 400.0),
             background: None,
+            primary_pans: true,
         }
+    }
+
+    /// Whether a primary-button (or one-finger) drag pans the view (default `true`). Editors that
+    /// paint with the primary button turn it off; the middle and secondary buttons always pan.
+    #[must_use]
+    pub fn primary_drag_pans(mut self, pans: bool) -> Self {
+        self.primary_pans = pans;
+        self
     }
 
     /// Size of the view in points (default 400 × 400). Non-finite or tiny sizes are raised to 32.
@@ -130,13 +141,15 @@ impl<'a> View2d<'a> {
             home,
             size,
             background,
+            primary_pans,
         } = self;
         let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
         let rect = response.rect;
         let before = *camera;
 
-        if response.dragged_by(egui::PointerButton::Primary)
+        if (primary_pans && response.dragged_by(egui::PointerButton::Primary))
             || response.dragged_by(egui::PointerButton::Middle)
+            || response.dragged_by(egui::PointerButton::Secondary)
         {
             let delta = response.drag_delta();
             let s = camera.pixels_per_unit(rect.size());
