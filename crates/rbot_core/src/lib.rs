@@ -37,12 +37,17 @@
 //!   force ellipsoids.
 //! - [`errata`]: mistakes found in the course notes, each with a numerical check of the correction.
 //! - [`angles`]: wrapping and degree/radian helpers.
+//! - [`planning`]: discrete planning — the model `(X, U(x), f, x_I, X_G)`, the generic forward
+//!   search with breadth-first, depth-first, Dijkstra, A*, weighted A*, greedy and bidirectional
+//!   policies (stepped event by event), occupancy grids, mazes, weighted graphs and the 2R arm's
+//!   discretised configuration space.
 
 pub mod angles;
 pub mod errata;
 pub mod kinematics;
 pub mod manipulability;
 pub mod mr;
+pub mod planning;
 pub mod rotation;
 pub mod screw;
 pub mod se3;
