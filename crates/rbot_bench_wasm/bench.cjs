@@ -1,7 +1,8 @@
-// Times the rbot_core rigid-body workloads compiled to wasm (wasm-bindgen --target nodejs output in
-// the directory given as the first argument). For each workload: calibrate the iteration count so
-// one sample takes at least 25 ms (this also warms up the JIT), then take 15 samples and print the
-// median time per call as `wasm <name> <ns>`. Called by `cargo xtask bench`.
+// Times the rbot_core workloads compiled to wasm (wasm-bindgen --target nodejs output in the
+// directory given as the first argument). For each workload: build its inputs, calibrate the
+// iteration count (doubling from 1) so one sample takes at least 25 ms (this also warms up the JIT),
+// then take 15 samples and print the median time per call as `wasm <name> <ns>`. Called by
+// `cargo xtask bench`.
 'use strict';
 const path = require('node:path');
 const { performance } = require('node:perf_hooks');
@@ -20,7 +21,8 @@ function time(index, iterations) {
 }
 
 for (let index = 0; index < pkg.workload_count(); index++) {
-  let iterations = 1000;
+  pkg.prepare_workload(index);
+  let iterations = 1;
   while (time(index, iterations) < 25) iterations *= 2;
   time(index, iterations);
   const samples = [];

@@ -1,10 +1,11 @@
 //! `cargo xtask bench`: the measurements behind BENCHMARKS.md, printed as Markdown.
 //!
-//! - criterion benches of rbot_core (native): `planar` and `rigid`,
-//! - the same rigid-body workloads compiled to wasm (`crates/rbot_bench_wasm`, sharing
-//!   `crates/rbot_core/benches/shared/rigid_workloads.rs`) and timed under node, once with the bench
-//!   profile (opt-level 3, like criterion) and once with the release profile the app ships
-//!   (opt-level "z"); a table of native versus wasm with the ratios,
+//! - criterion benches of rbot_core (native): `planar`, `rigid` and `planning` (A* on a 1000 × 1000
+//!   grid, against the `pathfinding` crate),
+//! - the same rigid-body and planning workloads compiled to wasm (`crates/rbot_bench_wasm`, sharing
+//!   `crates/rbot_core/benches/shared/{rigid,planning}_workloads.rs`) and timed under node, once with
+//!   the bench profile (opt-level 3, like criterion) and once with the release profile the app ships
+//!   (opt-level "z"); tables of native versus wasm with the ratios,
 //! - the release `.wasm` size, raw and gzip -9,
 //! - navigation → first rendered frame in headless Chromium, median of 5, for a 2D and a 3D lesson,
 //!   and frames per second while orbiting a 3D view (tests/e2e/first-frame.mjs).
@@ -22,6 +23,11 @@ use crate::{tools, web};
 /// `<name>_inline` (names as in rigid_workloads.rs and criterion's ids).
 const RIGID_KERNELS: &[&str] = &["exp3", "log3", "exp6", "log6", "adjoint"];
 
+/// The planning workload (rbot_core) and its `pathfinding` baseline (native only), as criterion ids
+/// in the group `planning`.
+const PLANNING_WORKLOAD: &str = "astar_octile_1000";
+const PLANNING_BASELINE: &str = "pathfinding_astar_1000";
+
 /// `cargo xtask bench [--no-criterion] [--no-site]`.
 pub fn run(args: &[String]) -> Result<(), String> {
     check_args(args, &["--no-criterion", "--no-site"], &[])?;
@@ -35,6 +41,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
             "planar",
             "--bench",
             "rigid",
+            "--bench",
+            "planning",
         ]);
         exec(c)?;
     }
@@ -42,6 +50,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let wasm_opt3 = wasm_workloads(&["--profile", "bench"], "opt3")?;
     let wasm_optz = wasm_workloads(&["--release"], "optz")?;
     print_rigid_table(&wasm_opt3, &wasm_optz)?;
+    print_planning_table(&wasm_opt3, &wasm_optz)?;
     if has_flag(args, "--no-site") {
         return Ok(());
     }
@@ -190,6 +199,38 @@ fn print_rigid_table(opt3: &[(String, f64)], optz: &[(String, f64)]) -> Result<(
         Err(format!(
             "no criterion estimates for {} in {} (run without --no-criterion)",
             missing.join(", "),
+            dir.display()
+        ))
+    }
+}
+
+fn fmt_ms(ns: Option<f64>) -> String {
+    ns.map_or_else(|| "–".to_owned(), |v| format!("{:.1} ms", v / 1e6))
+}
+
+fn print_planning_table(opt3: &[(String, f64)], optz: &[(String, f64)]) -> Result<(), String> {
+    let dir = criterion_dir();
+    let native = criterion_median_ns(&dir, "planning", PLANNING_WORKLOAD);
+    let baseline = criterion_median_ns(&dir, "planning", PLANNING_BASELINE);
+    let wasm = lookup(opt3, PLANNING_WORKLOAD);
+    println!(
+        "\n| workload | native | native pathfinding | ratio | wasm | wasm/native | wasm opt-z (shipped) |"
+    );
+    println!("|---|---|---|---|---|---|---|");
+    println!(
+        "| {PLANNING_WORKLOAD} | {} | {} | {} | {} | {} | {} |",
+        fmt_ms(native),
+        fmt_ms(baseline),
+        fmt_ratio(native, baseline),
+        fmt_ms(wasm),
+        fmt_ratio(wasm, native),
+        fmt_ms(lookup(optz, PLANNING_WORKLOAD)),
+    );
+    if native.is_some() && baseline.is_some() {
+        Ok(())
+    } else {
+        Err(format!(
+            "no criterion estimates for planning in {} (run without --no-criterion)",
             dir.display()
         ))
     }
