@@ -101,3 +101,58 @@ fn cspace_plans_are_valid_and_optimal() {
         Ok(())
     });
 }
+
+/// On random scenes, every path a sampling planner returns joins start and goal by free motions,
+/// and the same seed gives the same path.
+#[test]
+fn sampling_planners_return_free_reproducible_paths() {
+    use rbot_core::planning::sampling::{
+        ArmSpace, Plane, SampleSpace, SampledPath, SamplingParams, prm, rrt, rrt_connect,
+    };
+    fn valid<S: SampleSpace>(space: &S, s: (f64, f64), g: (f64, f64), p: &SampledPath) -> bool {
+        p.points.first() == Some(&s)
+            && p.points.last() == Some(&g)
+            && p.points
+                .windows(2)
+                .all(|w| space.motion_is_free(w[0], w[1]))
+    }
+    let mut rng = SplitMix64::new(206);
+    for k in 0..6 {
+        let (lengths, obstacles) = checks::random_scene(&mut rng);
+        let params = SamplingParams {
+            max_samples: 400,
+            step: 0.3,
+            goal_tolerance: 0.3,
+            seed: rng.next_u64(),
+            ..SamplingParams::default()
+        };
+        let plane = Plane {
+            min: (-3.0, -3.0),
+            max: (3.0, 3.0),
+            obstacles: obstacles.clone(),
+        };
+        let arm = ArmSpace {
+            lengths,
+            obstacles,
+            check_step: 0.05,
+        };
+        let pi = std::f64::consts::PI;
+        let s = (rng.uniform(-pi, pi), rng.uniform(-pi, pi));
+        let g = (rng.uniform(-pi, pi), rng.uniform(-pi, pi));
+        for planner in [rrt::<Plane>, rrt_connect::<Plane>, prm::<Plane>] {
+            if let Some(p) = planner(&plane, s, g, &params) {
+                assert!(valid(&plane, s, g, &p), "sample {k}: plane path invalid");
+                assert_eq!(
+                    Some(p),
+                    planner(&plane, s, g, &params),
+                    "sample {k}: seeded"
+                );
+            }
+        }
+        for planner in [rrt::<ArmSpace>, rrt_connect::<ArmSpace>, prm::<ArmSpace>] {
+            if let Some(p) = planner(&arm, s, g, &params) {
+                assert!(valid(&arm, s, g, &p), "sample {k}: arm path invalid");
+            }
+        }
+    }
+}

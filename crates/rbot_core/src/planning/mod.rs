@@ -855,3 +855,87 @@ impl SplitMix64 {
         r
     }
 }
+
+#[cfg(test)]
+#[allow(clippy::float_cmp, reason = "exact keys are the contract under test")]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    fn entry(f: f64, g: f64, seq: u32) -> Entry {
+        Entry {
+            f,
+            g,
+            seq,
+            state: 0,
+        }
+    }
+
+    #[test]
+    fn heap_order_is_smaller_f_then_larger_g_then_earlier() {
+        let mut h = BinaryHeap::from(vec![
+            entry(2.0, 0.0, 0),
+            entry(1.0, 0.5, 1),
+            entry(1.0, 0.9, 2),
+            entry(1.0, 0.9, 3),
+        ]);
+        let order: Vec<u32> = std::iter::from_fn(|| h.pop().map(|e| e.seq)).collect();
+        assert_eq!(order, vec![2, 3, 1, 0]);
+    }
+
+    #[test]
+    fn split_mix_below_stays_in_range_and_is_seeded() {
+        let mut a = SplitMix64::new(5);
+        let mut b = SplitMix64::new(5);
+        for n in 1..200 {
+            let x = a.below(n);
+            assert!(x < n, "{x} < {n}");
+            assert_eq!(x, b.below(n), "same seed, same stream");
+        }
+        let u = SplitMix64::new(1).unit();
+        assert!((0.0..1.0).contains(&u), "unit in [0, 1)");
+    }
+
+    #[test]
+    fn weighted_a_star_reads_bad_weights_as_one() {
+        struct Line;
+        impl Problem for Line {
+            type Action = ();
+            fn state_count(&self) -> usize {
+                3
+            }
+            fn initial(&self) -> usize {
+                0
+            }
+            fn is_goal(&self, x: usize) -> bool {
+                x == 2
+            }
+            fn actions(&self, x: usize, mut visit: impl FnMut((), f64)) {
+                if x < 2 {
+                    visit((), 1.0);
+                }
+            }
+            fn apply(&self, x: usize, (): ()) -> usize {
+                x + 1
+            }
+            fn heuristic(&self, x: usize, _: Heuristic) -> f64 {
+                (2 - x) as f64
+            }
+        }
+        for w in [f64::NAN, 0.5, -3.0, f64::INFINITY] {
+            let s = Search::new(&Line, Algorithm::WeightedAStar(Heuristic::Zero, w));
+            assert_eq!(s.f(0), 2.0, "w = {w} is read as 1");
+        }
+        let s = Search::new(&Line, Algorithm::WeightedAStar(Heuristic::Zero, 3.0));
+        assert_eq!(s.f(0), 6.0, "g + 3h");
+        // The default `successors` goes through `actions` and `apply`.
+        assert_eq!(
+            plan(&Line, Algorithm::BreadthFirst).map(|p| p.states),
+            Some(vec![0, 1, 2])
+        );
+        // No goal states listed: the bidirectional policy runs forward only and still succeeds.
+        let p = plan(&Line, Algorithm::BidirectionalBreadthFirst).map(|p| p.cost);
+        assert_eq!(p, Some(2.0), "forward breadth-first fallback");
+    }
+}

@@ -335,7 +335,11 @@ pub fn check_stepping<P: Problem>(problem: &P, alg: Algorithm) -> Result<(), Str
                 }
             }
         }
-        if alg.is_cost_optimal() {
+        let ordered = !matches!(
+            alg,
+            Algorithm::BreadthFirst | Algorithm::DepthFirst | Algorithm::BidirectionalBreadthFirst
+        );
+        if ordered {
             let f: Vec<f64> = queue.iter().map(|&x| search.f(x)).collect();
             if f.windows(2).any(|w| w[0] > w[1]) {
                 return Err(format!("{alg:?}: queue not ordered by f: {f:?}"));
