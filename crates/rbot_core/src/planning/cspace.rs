@@ -13,7 +13,8 @@
 //! C-obstacle when, **at its centre configuration**, either segment meets an obstacle (touching
 //! counts). This is a sampling choice: a cell whose centre is free may still hold colliding
 //! configurations near its border, and thin obstacles can slip between centres; a finer `N`
-//! shrinks the gap (at most `Δ/√2` in each joint from a checked configuration).
+//! shrinks the gap (every configuration of a cell is within `Δ/2` in each joint, `Δ/√2` in
+//! joint-space distance, of its checked centre).
 //!
 //! ## Moves
 //! Neighbouring cells differ by one in `i`, `j` or both, **modulo `N`**: `θ = π` and `θ = −π` are the
