@@ -222,9 +222,11 @@ fn count_passed(output: &str) -> usize {
         .sum()
 }
 
-/// The browser test binaries of rbot_core that must each run tests: the unit tests, known values and
-/// sampled properties (`properties.rs` is proptest, native only, and is empty on wasm).
-const BROWSER_TEST_BINARIES: usize = 3;
+/// The browser test binaries of rbot_core that must each run tests: the unit tests, and the known
+/// values and seeded samples of the planar, rigid-body and planning modules (`known_values`,
+/// `sampled_properties`, `known_rigid`, `sampled_rigid`, `known_planning`, `sampled_planning`); the
+/// proptest files are native only and empty on wasm.
+const BROWSER_TEST_BINARIES: usize = 7;
 
 fn browser_unit_tests() -> Result<String, String> {
     let mut c = cmd("wasm-pack");
