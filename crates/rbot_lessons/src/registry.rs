@@ -2,6 +2,7 @@
 //! the embed loader and the snapshot test (which loops over this list) to pick it up.
 
 use crate::Lesson;
+use crate::lessons::configuration_space::ConfigurationSpace;
 use crate::lessons::errata::ErrataLesson;
 use crate::lessons::euler_angles::EulerAngles;
 use crate::lessons::homogeneous_transforms::HomogeneousTransforms;
@@ -24,6 +25,8 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         Box::<HomogeneousTransforms>::default(),
         // Chapter 4.
         Box::<ManipulabilityPlanar>::default(),
+        // Chapter 6.
+        Box::<ConfigurationSpace>::default(),
         // Appendix.
         Box::<ErrataLesson>::default(),
     ]

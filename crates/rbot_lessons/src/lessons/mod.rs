@@ -1,5 +1,6 @@
 //! One module per lesson.
 
+pub mod configuration_space;
 pub mod errata;
 pub mod euler_angles;
 pub mod homogeneous_transforms;
