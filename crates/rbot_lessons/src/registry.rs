@@ -5,6 +5,7 @@ use crate::Lesson;
 use crate::lessons::configuration_space::ConfigurationSpace;
 use crate::lessons::errata::ErrataLesson;
 use crate::lessons::euler_angles::EulerAngles;
+use crate::lessons::graph_search::GraphSearch;
 use crate::lessons::homogeneous_transforms::HomogeneousTransforms;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
 use crate::lessons::rigid_body_velocity::RigidBodyVelocity;
@@ -27,6 +28,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         Box::<ManipulabilityPlanar>::default(),
         // Chapter 6.
         Box::<ConfigurationSpace>::default(),
+        Box::<GraphSearch>::default(),
         // Appendix.
         Box::<ErrataLesson>::default(),
     ]

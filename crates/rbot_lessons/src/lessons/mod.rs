@@ -3,6 +3,7 @@
 pub mod configuration_space;
 pub mod errata;
 pub mod euler_angles;
+pub mod graph_search;
 pub mod homogeneous_transforms;
 pub mod manipulability_planar;
 pub mod rigid_body_velocity;
