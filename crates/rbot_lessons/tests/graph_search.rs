@@ -322,3 +322,38 @@ fn a_large_grid_plays_without_replaying_the_search() {
     click(&mut h, "Pause");
     h.get_by_label("cell");
 }
+
+#[test]
+fn compare_shows_a_second_search_at_the_same_event() {
+    let mut h = harness::<GraphSearch>();
+    h.run();
+    click(&mut h, "Compare with");
+    h.get_by_label_contains("Dijkstra: ");
+    h.get_by_label_contains("A*: ");
+    assert_eq!(
+        h.state().to_query().iter().find(|(k, _)| k == "cmp"),
+        Some(&("cmp".to_owned(), "dijkstra".to_owned()))
+    );
+    click(&mut h, "To the end");
+    // Both reach the goal with the same (optimal) cost; A* expands fewer cells.
+    let a = h.get_by_label_contains("A*: ").value().expect("text");
+    let d = h.get_by_label_contains("Dijkstra: ").value().expect("text");
+    let expanded = |t: &str| -> usize {
+        t.split(": ")
+            .nth(1)
+            .and_then(|r| r.split(' ').next())
+            .expect("n")
+            .parse()
+            .expect("n")
+    };
+    let cost = |t: &str| t.rsplit("cost ").next().expect("cost").to_owned();
+    assert_eq!(cost(&a), cost(&d), "{a} / {d}");
+    assert!(expanded(&a) < expanded(&d), "{a} / {d}");
+}
+
+#[test]
+fn astar_vs_dijkstra_snapshot() {
+    let mut h = harness_with(from_url::<GraphSearch>("cmp=dijkstra&step=400"), WIDE);
+    h.run();
+    h.snapshot("lessons/graph_search_astar_vs_dijkstra");
+}

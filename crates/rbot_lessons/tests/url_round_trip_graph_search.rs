@@ -37,14 +37,20 @@ fn state_query() -> impl Strategy<Value = String> {
             "zero",
         ]),
         prop::sample::select(vec!["4", "8nc", "8one", "8all"]),
+        proptest::option::of(prop::sample::select(vec![
+            "bfs", "dijkstra", "astar", "bibfs",
+        ])),
         0usize..400,
         1u32..=20_000,
         proptest::option::of((-50.0f64..50.0, -50.0f64..50.0, 0.5f64..100.0)),
         0u64..=1_000_000_000,
     )
-        .prop_map(|(grid, alg, h, conn, step, speed, view, seed)| {
+        .prop_map(|(grid, alg, h, conn, cmp, step, speed, view, seed)| {
             let mut s =
                 format!("{grid}&alg={alg}&h={h}&conn={conn}&step={step}&speed={speed}&seed={seed}");
+            if let Some(c) = cmp {
+                write!(s, "&cmp={c}").expect("writing to a String");
+            }
             if let Some((x, y, e)) = view {
                 write!(s, "&view={x},{y},{e}").expect("writing to a String");
             }

@@ -53,7 +53,8 @@ const DEFAULT_GEN: GenSpec = GenSpec::Random {
 pub const SIZE_PRESETS: [(usize, usize); 4] = [(20, 30), (50, 80), (200, 300), (500, 500)];
 
 const KEYS: &[&str] = &[
-    "grid", "maze", "random", "start", "goal", "alg", "h", "conn", "step", "speed", "view", "seed",
+    "grid", "maze", "random", "start", "goal", "alg", "h", "conn", "cmp", "step", "speed", "view",
+    "seed",
 ];
 
 const WALL: Color32 = Color32::from_rgb(48, 52, 60);
@@ -1041,6 +1042,39 @@ impl ExerciseInstance {
     }
 }
 
+/// The branch to the state being expanded, the plan once found, and the start and goal markers.
+fn draw_overlay(
+    p: &rbot_scene::Painter2d,
+    frame: Option<&Frame>,
+    start: (usize, usize),
+    goal: (usize, usize),
+    center: &dyn Fn(usize) -> Vec2,
+) {
+    let cell_px = p.pixels_per_unit();
+    if let Some(f) = frame {
+        if f.branch.len() > 1 {
+            let pts: Vec<Vec2> = f.branch.iter().map(|&x| center(x)).collect();
+            p.polyline(&pts, egui::Stroke::new(1.5, CURRENT));
+        }
+        if let Some(plan) = &f.plan {
+            let pts: Vec<Vec2> = plan.states.iter().map(|&x| center(x)).collect();
+            p.polyline(
+                &pts,
+                egui::Stroke::new((cell_px * 0.25).clamp(1.5, 4.0), PATH),
+            );
+        }
+    }
+    let radius = (cell_px * 0.4).clamp(2.5, 12.0);
+    for (cell, color) in [(start, START), (goal, GOAL)] {
+        p.disc(
+            cell_center(cell.0, cell.1),
+            radius,
+            color,
+            egui::Stroke::new(1.0, Color32::WHITE),
+        );
+    }
+}
+
 /// Cached results for the current problem.
 #[derive(Clone, Debug)]
 struct Cache {
@@ -1071,6 +1105,128 @@ impl Default for Cache {
     }
 }
 
+/// The grid, start, goal and moves of a search.
+struct World<'a> {
+    grid: &'a Grid,
+    start: (usize, usize),
+    goal: (usize, usize),
+    conn: Connectivity,
+}
+
+impl Cache {
+    fn ensure_log(&mut self, w: &World<'_>, algorithm: Algorithm, version: u64, dragging: bool) {
+        if (self.log.is_none() || self.log_version != version) && !dragging {
+            self.log =
+                Some(record(w.grid, w.start, w.goal, w.conn, algorithm).map_err(|e| e.to_string()));
+            self.log_version = version;
+        }
+    }
+
+    fn total(&self) -> Option<usize> {
+        match &self.log {
+            Some(Ok(log)) => Some(log.events.len()),
+            _ => None,
+        }
+    }
+
+    /// Brings the statuses and the colours to `step`: only the events since the last frame when
+    /// moving forward, a replay of the log when moving back or after a change.
+    fn update_view(&mut self, grid: &Grid, step: usize) {
+        let n = grid.len();
+        let log = match &self.log {
+            Some(Ok(log)) => Some(log),
+            _ => None,
+        };
+        let view = &mut self.view;
+        let target = step.min(log.map_or(0, |l| l.events.len()));
+        let stale =
+            view.log_version != self.log_version || view.statuses.len() != n || target < view.at;
+        let full = stale || self.recolour;
+        if stale {
+            view.reset(n, log, self.log_version);
+        }
+        let colors = &mut self.colors;
+        if colors.rows != grid.rows() || colors.cols != grid.cols() {
+            *colors = CellColors::filled(grid.rows(), grid.cols(), WALL);
+        }
+        let mut changed = full;
+        if let Some(log) = log {
+            while view.at < target {
+                let e = log.events[view.at];
+                let touched = view.apply(e);
+                if matches!(e.kind, EventKind::Found | EventKind::NotFound) {
+                    view.alive = log.final_queue_len;
+                }
+                if !full {
+                    for x in touched.into_iter().flatten() {
+                        let (r, c) = grid.cell(x);
+                        let cur = view.current == Some(x);
+                        colors.set(r, c, cell_color(grid, view.statuses[x], cur, x));
+                    }
+                    changed = true;
+                }
+            }
+        }
+        if full {
+            for x in 0..n {
+                let (r, c) = grid.cell(x);
+                let cur = view.current == Some(x);
+                colors.set(r, c, cell_color(grid, view.statuses[x], cur, x));
+            }
+            self.recolour = false;
+        }
+        if changed {
+            self.colors_version += 1;
+        }
+    }
+
+    fn frame(
+        &mut self,
+        w: &World<'_>,
+        algorithm: Algorithm,
+        version: u64,
+        step: usize,
+        allowed: bool,
+    ) -> Option<&Frame> {
+        if !allowed {
+            return None;
+        }
+        let key = (version, step);
+        if self.frame_key != key {
+            self.frame = replay(w.grid, w.start, w.goal, w.conn, algorithm, step)
+                .ok()
+                .map(|mut f| {
+                    f.colors = CellColors::filled(1, 1, WALL);
+                    f
+                });
+            self.frame_key = key;
+        }
+        self.frame.as_ref()
+    }
+
+    /// "A*: 38 expanded, Q peak 27, cost 41" for the compare headings (the cost once the detail
+    /// for `key` = (version, step) is known).
+    fn summary(&self, name: &str, key: (u64, usize)) -> String {
+        let v = &self.view;
+        let cost = self
+            .frame
+            .as_ref()
+            .filter(|_| self.frame_key == key)
+            .and_then(|f| f.plan.as_ref())
+            .map_or(String::new(), |p| {
+                format!(", cost {}", format_number(p.cost, 3))
+            });
+        let end = match v.last {
+            Some(EventKind::NotFound) => ", no path",
+            _ => "",
+        };
+        format!(
+            "{name}: {} expanded, Q peak {}{cost}{end}",
+            v.expanded, v.peak
+        )
+    }
+}
+
 /// The lesson state.
 #[expect(
     clippy::struct_excessive_bools,
@@ -1095,6 +1251,10 @@ pub struct GraphSearch {
     camera_moved: bool,
     version: u64,
     cache: Cache,
+    compare: bool,
+    kind2: AlgKind,
+    cache2: Cache,
+    camera2: Camera2d,
     dragging: bool,
     seed: u64,
     exercise: ExerciseState,
@@ -1125,6 +1285,10 @@ impl Default for GraphSearch {
             camera_moved: false,
             version: 1,
             cache: Cache::default(),
+            compare: false,
+            kind2: AlgKind::Dijkstra,
+            cache2: Cache::default(),
+            camera2: fit_camera(rows, cols),
             dragging: false,
             seed: DEFAULT_SEED,
             exercise: ExerciseState::default(),
@@ -1183,111 +1347,68 @@ impl GraphSearch {
         self.changed();
     }
 
-    /// Records the search again if the problem changed (not while a stroke is being painted).
+    /// Records the searches again if the problem changed (not while a stroke is being painted).
     fn ensure_log(&mut self) {
-        if (self.cache.log.is_none() || self.cache.log_version != self.version) && !self.dragging {
-            self.cache.log = Some(
-                record(
-                    &self.grid,
-                    self.start,
-                    self.goal,
-                    self.conn,
-                    self.algorithm(),
-                )
-                .map_err(|e| e.to_string()),
-            );
-            self.cache.log_version = self.version;
-            if let Some(Ok(log)) = &self.cache.log {
-                self.step = self.step.min(log.events.len());
-            }
+        let w = World {
+            grid: &self.grid,
+            start: self.start,
+            goal: self.goal,
+            conn: self.conn,
+        };
+        let a1 = self.kind.algorithm(self.heuristic);
+        let a2 = self.kind2.algorithm(self.heuristic);
+        self.cache.ensure_log(&w, a1, self.version, self.dragging);
+        if self.compare {
+            self.cache2.ensure_log(&w, a2, self.version, self.dragging);
+        }
+        if let Some(t) = self.total_now() {
+            self.step = self.step.min(t);
+        }
+    }
+
+    fn total_now(&self) -> Option<usize> {
+        let a = self.cache.total();
+        let b = if self.compare {
+            self.cache2.total()
+        } else {
+            None
+        };
+        match (a, b) {
+            (Some(a), Some(b)) => Some(a.max(b)),
+            (a, b) => a.or(b),
         }
     }
 
     fn total(&mut self) -> Option<usize> {
         self.ensure_log();
-        match &self.cache.log {
-            Some(Ok(log)) => Some(log.events.len()),
-            _ => None,
+        self.total_now()
+    }
+
+    /// Brings the statuses and the colours to the current step.
+    fn update_view(&mut self) {
+        self.ensure_log();
+        self.cache.update_view(&self.grid, self.step);
+        if self.compare {
+            self.cache2.update_view(&self.grid, self.step);
         }
     }
 
-    /// Brings the statuses and the colours to the current step: only the events since the last
-    /// frame when moving forward, a replay of the log when moving back or after a change.
-    fn update_view(&mut self) {
-        self.ensure_log();
-        let n = self.grid.len();
-        let log = match &self.cache.log {
-            Some(Ok(log)) => Some(log),
-            _ => None,
-        };
-        let view = &mut self.cache.view;
-        let target = self.step.min(log.map_or(0, |l| l.events.len()));
-        let stale = view.log_version != self.cache.log_version
-            || view.statuses.len() != n
-            || target < view.at;
-        let full = stale || self.cache.recolour;
-        if stale {
-            view.reset(n, log, self.cache.log_version);
-        }
-        let colors = &mut self.cache.colors;
-        if colors.rows != self.grid.rows() || colors.cols != self.grid.cols() {
-            *colors = CellColors::filled(self.grid.rows(), self.grid.cols(), WALL);
-        }
-        let mut changed = full;
-        if let Some(log) = log {
-            while view.at < target {
-                let e = log.events[view.at];
-                let touched = view.apply(e);
-                if matches!(e.kind, EventKind::Found | EventKind::NotFound) {
-                    view.alive = log.final_queue_len;
-                }
-                if !full {
-                    for x in touched.into_iter().flatten() {
-                        let (r, c) = self.grid.cell(x);
-                        let cur = view.current == Some(x);
-                        colors.set(r, c, cell_color(&self.grid, view.statuses[x], cur, x));
-                    }
-                    changed = true;
-                }
-            }
-        }
-        if full {
-            for x in 0..n {
-                let (r, c) = self.grid.cell(x);
-                let cur = view.current == Some(x);
-                colors.set(r, c, cell_color(&self.grid, view.statuses[x], cur, x));
-            }
-            self.cache.recolour = false;
-        }
-        if changed {
-            self.cache.colors_version += 1;
-        }
+    fn detail_allowed(&self) -> bool {
+        !(self.dragging || (self.playing && self.step > DETAIL_WHILE_PLAYING))
     }
 
     /// The queue, costs and plan at the current step (a replay of the search), when affordable:
     /// always when paused, while playing only in the first [`DETAIL_WHILE_PLAYING`] events.
     fn frame(&mut self) -> Option<&Frame> {
-        if self.dragging || (self.playing && self.step > DETAIL_WHILE_PLAYING) {
-            return None;
-        }
-        let key = (self.version, self.step);
-        if self.cache.frame_key != key {
-            self.cache.frame = replay(
-                &self.grid,
-                self.start,
-                self.goal,
-                self.conn,
-                self.algorithm(),
-                self.step,
-            )
-            .ok()
-            .map(|mut f| {
-                f.colors = CellColors::filled(1, 1, WALL);
-                f
-            });
-            self.cache.frame_key = key;
-        }
-        self.cache.frame.as_ref()
+        let allowed = self.detail_allowed();
+        let w = World {
+            grid: &self.grid,
+            start: self.start,
+            goal: self.goal,
+            conn: self.conn,
+        };
+        let a = self.kind.algorithm(self.heuristic);
+        self.cache.frame(&w, a, self.version, self.step, allowed)
     }
 
     fn instance(&mut self) -> &ExerciseInstance {
@@ -1423,7 +1544,25 @@ impl GraphSearch {
             ui.end_row();
         });
         ui.label(format!("Q is ordered by: {}.", self.kind.order()));
-        if (self.kind, self.heuristic, self.conn) != before {
+        let before2 = (self.compare, self.kind2);
+        ui.horizontal(|ui| {
+            ui.checkbox(&mut self.compare, "Compare with");
+            ui.add_enabled_ui(self.compare, |ui| {
+                egui::ComboBox::from_id_salt("gs_alg2")
+                    .selected_text(self.kind2.name())
+                    .show_ui(ui, |ui| {
+                        for k in AlgKind::ALL {
+                            ui.selectable_value(&mut self.kind2, k, k.name());
+                        }
+                    })
+                    .response
+                    .on_hover_text(
+                        "The second algorithm, on the same grid, at the same event count.",
+                    );
+            });
+        });
+        if (self.kind, self.heuristic, self.conn) != before || (self.compare, self.kind2) != before2
+        {
             self.changed();
         }
     }
@@ -1493,33 +1632,7 @@ impl GraphSearch {
         let (r, ()) = CellGrid::new("gs_grid", &mut self.camera, home)
             .size(size)
             .show(ui, colors, version, |p| {
-                let cell_px = p.pixels_per_unit();
-                if let Some(f) = frame {
-                    if f.branch.len() > 1 {
-                        let pts: Vec<Vec2> = f.branch.iter().map(|&x| center(x)).collect();
-                        p.polyline(&pts, egui::Stroke::new(1.5, CURRENT));
-                    }
-                    if let Some(plan) = &f.plan {
-                        let pts: Vec<Vec2> = plan.states.iter().map(|&x| center(x)).collect();
-                        p.polyline(
-                            &pts,
-                            egui::Stroke::new((cell_px * 0.25).clamp(1.5, 4.0), PATH),
-                        );
-                    }
-                }
-                let radius = (cell_px * 0.4).clamp(2.5, 12.0);
-                p.disc(
-                    cell_center(start.0, start.1),
-                    radius,
-                    START,
-                    egui::Stroke::new(1.0, Color32::WHITE),
-                );
-                p.disc(
-                    cell_center(goal.0, goal.1),
-                    radius,
-                    GOAL,
-                    egui::Stroke::new(1.0, Color32::WHITE),
-                );
+                draw_overlay(p, frame, start, goal, &center);
             });
         if r.camera_changed {
             self.camera_moved = self.camera != home;
@@ -1544,6 +1657,37 @@ impl GraphSearch {
             },
         );
         ui.label(hover);
+    }
+
+    /// The second search's grid (no editing: it shows the same grid).
+    fn compare_view_ui(&mut self, ui: &mut Ui, size: egui::Vec2) {
+        self.update_view();
+        let allowed = self.detail_allowed();
+        let a2 = self.kind2.algorithm(self.heuristic);
+        let w = World {
+            grid: &self.grid,
+            start: self.start,
+            goal: self.goal,
+            conn: self.conn,
+        };
+        self.cache2.frame(&w, a2, self.version, self.step, allowed);
+        let key = (self.version, self.step);
+        ui.label(self.cache2.summary(self.kind2.name(), key));
+        let home = fit_camera_in(self.grid.rows(), self.grid.cols(), size);
+        self.camera2 = home;
+        let cols = self.grid.cols();
+        let frame = if self.cache2.frame_key == key {
+            self.cache2.frame.as_ref()
+        } else {
+            None
+        };
+        let (start, goal) = (self.start, self.goal);
+        let center = |x: usize| cell_center(x / cols, x % cols);
+        CellGrid::new("gs_grid2", &mut self.camera2, home)
+            .size(size)
+            .show(ui, &self.cache2.colors, self.cache2.colors_version, |p| {
+                draw_overlay(p, frame, start, goal, &center);
+            });
     }
 
     fn paint(&mut self, cells: &[(usize, usize)]) {
@@ -1591,6 +1735,7 @@ impl GraphSearch {
         if changed {
             self.changed();
             self.cache.recolour = true;
+            self.cache2.recolour = true;
         }
     }
 
@@ -1711,7 +1856,12 @@ impl GraphSearch {
         if !matches!(self.cache.log, Some(Ok(_))) {
             return;
         }
-        ui.label(RichText::new("Forward search").strong());
+        let title = if self.compare {
+            format!("Forward search ({})", self.kind.name())
+        } else {
+            "Forward search".to_owned()
+        };
+        ui.label(RichText::new(title).strong());
         let lines = lines_of(self.cache.view.last);
         for (i, text) in ALGORITHM_LINES.iter().enumerate() {
             let mut t = RichText::new(*text).monospace();
@@ -1835,8 +1985,21 @@ impl GraphSearch {
         let w = ui.available_width().max(120.0);
         #[expect(clippy::cast_precision_loss, reason = "grid sides ≤ 4096")]
         let aspect = self.grid.rows() as f32 / self.grid.cols() as f32;
-        let h = (w * aspect).min(ui.available_height() * 0.6).max(120.0);
-        self.grid_view_ui(ui, egui::vec2(w, h));
+        if self.compare {
+            let half = ((w - 8.0) / 2.0).max(60.0);
+            let h = (half * aspect).min(ui.available_height() * 0.55).max(80.0);
+            ui.columns(2, |c| {
+                let key = (self.version, self.step);
+                self.update_view();
+                self.frame();
+                c[0].label(self.cache.summary(self.kind.name(), key));
+                self.grid_view_ui(&mut c[0], egui::vec2(half, h));
+                self.compare_view_ui(&mut c[1], egui::vec2(half, h));
+            });
+        } else {
+            let h = (w * aspect).min(ui.available_height() * 0.6).max(120.0);
+            self.grid_view_ui(ui, egui::vec2(w, h));
+        }
         ui.separator();
         egui::ScrollArea::vertical()
             .id_salt("gs_main_scroll")
@@ -1890,7 +2053,17 @@ impl Lesson for GraphSearch {
                 let w = ui.available_width();
                 #[expect(clippy::cast_precision_loss, reason = "grid sides ≤ 500")]
                 let aspect = l.grid.rows() as f32 / l.grid.cols() as f32;
-                l.grid_view_ui(ui, egui::vec2(w, (w * aspect).clamp(160.0, 420.0)));
+                let size = egui::vec2(w, (w * aspect).clamp(160.0, 420.0));
+                if l.compare {
+                    let key = (l.version, l.step);
+                    l.update_view();
+                    l.frame();
+                    ui.label(l.cache.summary(l.kind.name(), key));
+                }
+                l.grid_view_ui(ui, size);
+                if l.compare {
+                    l.compare_view_ui(ui, size);
+                }
                 ui.separator();
                 l.editor_ui(ui);
                 ui.separator();
@@ -1986,6 +2159,9 @@ impl Lesson for GraphSearch {
                 .find(|(c, _, _)| *c == self.conn)
                 .map_or("4", |(_, k, _)| k);
             out.push(("conn".to_owned(), key.to_owned()));
+        }
+        if self.compare {
+            out.push(("cmp".to_owned(), self.kind2.key().to_owned()));
         }
         if self.step != DEFAULT_STEP {
             out.push(("step".to_owned(), self.step.to_string()));
@@ -2083,6 +2259,18 @@ impl Lesson for GraphSearch {
                 .ok_or_else(|| "the connectivity must be one of 4, 8nc, 8one, 8all".to_owned())
         }) {
             self.conn = c;
+        }
+        if let Some(k) = read_param(query, "cmp", &mut issues, |v| {
+            AlgKind::ALL
+                .into_iter()
+                .find(|k| k.key() == v)
+                .ok_or_else(|| {
+                    "the second algorithm must be one of bfs, dfs, dijkstra, astar, wastar, greedy, bibfs"
+                        .to_owned()
+                })
+        }) {
+            self.compare = true;
+            self.kind2 = k;
         }
         if let Some(s) = read_param(query, "step", &mut issues, |v| {
             v.trim()
