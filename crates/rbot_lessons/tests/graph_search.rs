@@ -357,3 +357,47 @@ fn astar_vs_dijkstra_snapshot() {
     h.run();
     h.snapshot("lessons/graph_search_astar_vs_dijkstra");
 }
+
+#[test]
+fn dragging_paints_walls_and_clicking_moves_the_start() {
+    let mut h = harness_with(from_url::<GraphSearch>("random=7,20,30,0&step=0"), WIDE);
+    h.run();
+    let from = h.state().screen_of((5, 3), false).expect("drawn");
+    let to = h.state().screen_of((5, 12), false).expect("drawn");
+    rbot_test_support::drag(&mut h, from, to);
+    h.run();
+    let q = h.state().to_query();
+    let grid = q
+        .iter()
+        .find(|(k, _)| k == "grid")
+        .expect("an edited grid is in the link");
+    let g = decode_grid(&grid.1).expect("reads back");
+    for c in 3..=12 {
+        assert!(!g.is_free((5, c)), "(5, {c}) is a wall now");
+    }
+    assert!(g.is_free((6, 3)));
+    click(&mut h, "Move start");
+    let at = h.state().screen_of((10, 10), false).expect("drawn");
+    rbot_test_support::drag(&mut h, at, at + egui::vec2(1.0, 0.0));
+    h.run();
+    let q = h.state().to_query();
+    assert!(
+        q.contains(&("start".to_owned(), "10,10".to_owned())),
+        "{q:?}"
+    );
+}
+
+#[test]
+fn clicking_a_cell_of_the_exercise_fills_the_answer() {
+    let inst = ExerciseInstance::from_seed(42);
+    let cols = inst.grid.cols();
+    let cell = (inst.answer / cols, inst.answer % cols);
+    let mut h = harness_with(from_url::<GraphSearch>("seed=42"), WIDE);
+    h.run();
+    common::scroll_to(&mut h, "Check next cell");
+    let at = h.state().screen_of(cell, true).expect("drawn");
+    rbot_test_support::drag(&mut h, at, at + egui::vec2(1.0, 0.0));
+    h.run();
+    click(&mut h, "Check next cell");
+    h.get_by_label_contains("✔ Correct.");
+}

@@ -1255,6 +1255,7 @@ pub struct GraphSearch {
     kind2: AlgKind,
     cache2: Cache,
     camera2: Camera2d,
+    drawn: [Option<(egui::Pos2, f32)>; 2],
     dragging: bool,
     seed: u64,
     exercise: ExerciseState,
@@ -1289,6 +1290,7 @@ impl Default for GraphSearch {
             kind2: AlgKind::Dijkstra,
             cache2: Cache::default(),
             camera2: fit_camera(rows, cols),
+            drawn: [None; 2],
             dragging: false,
             seed: DEFAULT_SEED,
             exercise: ExerciseState::default(),
@@ -1301,6 +1303,14 @@ impl Default for GraphSearch {
 }
 
 impl GraphSearch {
+    /// Where the centre of `cell` was drawn in the last frame, on the main grid (`exercise`
+    /// false) or on the exercise's grid: for pointer tests.
+    pub fn screen_of(&self, cell: (usize, usize), exercise: bool) -> Option<egui::Pos2> {
+        let (origin, ppu) = self.drawn[usize::from(exercise)]?;
+        let c = cell_center(cell.0, cell.1);
+        Some(origin + egui::vec2(c.x, -c.y) * ppu)
+    }
+
     fn home(&self) -> Camera2d {
         fit_camera(self.grid.rows(), self.grid.cols())
     }
@@ -1629,11 +1639,13 @@ impl GraphSearch {
         let version = self.cache.colors_version;
         let (start, goal) = (self.start, self.goal);
         let center = |x: usize| cell_center(x / cols, x % cols);
-        let (r, ()) = CellGrid::new("gs_grid", &mut self.camera, home)
+        let (r, drawn) = CellGrid::new("gs_grid", &mut self.camera, home)
             .size(size)
             .show(ui, colors, version, |p| {
                 draw_overlay(p, frame, start, goal, &center);
+                (p.to_screen(Vec2::ZERO), p.pixels_per_unit())
             });
+        self.drawn[0] = Some(drawn);
         if r.camera_changed {
             self.camera_moved = self.camera != home;
         }
@@ -1928,9 +1940,10 @@ impl GraphSearch {
         if self.ex_camera == fit_camera(ExerciseInstance::ROWS, ExerciseInstance::COLS) {
             self.ex_camera = home;
         }
-        let (r, ()) = CellGrid::new("gs_ex_grid", &mut self.ex_camera, home)
+        let (r, drawn) = CellGrid::new("gs_ex_grid", &mut self.ex_camera, home)
             .size(size)
             .show(ui, &inst.colors, self.seed, |p| {
+                let drawn = (p.to_screen(Vec2::ZERO), p.pixels_per_unit());
                 let radius = (p.pixels_per_unit() * 0.3).clamp(2.5, 10.0);
                 p.disc(
                     cell_center(start.0, start.1),
@@ -1944,7 +1957,9 @@ impl GraphSearch {
                     GOAL,
                     egui::Stroke::NONE,
                 );
+                drawn
             });
+        self.drawn[1] = Some(drawn);
         if r.stroke_started
             && let Some(&(row, col)) = r.painted.first()
         {
