@@ -1,7 +1,8 @@
 // End-to-end tests of the built web app (target/site) in Debian's Chromium on WebGL2 (SwiftShader):
 // the full app draws without console errors, a lesson opens from its URL, dragging a joint slider
 // with the mouse changes the picture, the shown value and the address bar, widgets mount in a course
-// page and in an iframe, bad URLs are reported in the UI, and a panic shows the error overlay.
+// page and in an iframe, bad URLs are reported in the UI, a panic shows the error overlay, every
+// chapter-3 lesson's 3D view draws and orbits, and the graph search runs to its plan.
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
 import { startServer } from "./server.mjs";
@@ -248,3 +249,29 @@ for (const lesson of RIGID_BODY_LESSONS) {
     await context.close();
   });
 }
+
+test("graph_search: running the search to the end in the browser draws the plan and shows its cost", async () => {
+  const { page, context, problems } = await open(browser, `${base}/index.html?lesson=graph_search`);
+  await waitForApp(page);
+  const canvas = page.locator("#rbot-canvas");
+  const before = await waitForDrawn(canvas);
+  const widgets = await inspect(page);
+  const all = await widgets();
+  assert.equal(findWidget(all, "Label", "path cost").value, "–", "no plan yet at event 150");
+  const button = findWidget(all, "Button", "To the end");
+  const box = await canvas.boundingBox();
+  await page.mouse.click(box.x + button.x + button.w / 2, box.y + button.y + button.h / 2);
+  let cost;
+  for (let i = 0; i < 50; i++) {
+    cost = findWidget(await widgets(), "Label", "path cost").value;
+    if (cost !== "–") break;
+    await new Promise((ok) => setTimeout(ok, 100));
+  }
+  assert.match(cost, /^\d+(\.\d+)?$/, `the plan's cost is shown: ${cost}`);
+  const after = await canvas.screenshot();
+  await saveArtifact("graph_search-end.png", after);
+  assert.ok(pixelDiff(before, after) > 1000, "the grid is recoloured to the end of the search");
+  assert.match(new URL(page.url()).search, /step=/, "the step is in the address bar");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
