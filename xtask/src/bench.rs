@@ -27,6 +27,8 @@ const RIGID_KERNELS: &[&str] = &["exp3", "log3", "exp6", "log6", "adjoint"];
 /// in the group `planning`.
 const PLANNING_WORKLOAD: &str = "astar_octile_1000";
 const PLANNING_BASELINE: &str = "pathfinding_astar_1000";
+/// The C-space rebuild workload (no baseline), criterion id in the group `planning`.
+const CSPACE_WORKLOAD: &str = "cspace_256";
 
 /// `cargo xtask bench [--no-criterion] [--no-site]`.
 pub fn run(args: &[String]) -> Result<(), String> {
@@ -225,6 +227,15 @@ fn print_planning_table(opt3: &[(String, f64)], optz: &[(String, f64)]) -> Resul
         fmt_ms(wasm),
         fmt_ratio(wasm, native),
         fmt_ms(lookup(optz, PLANNING_WORKLOAD)),
+    );
+    let cspace = criterion_median_ns(&dir, "planning", CSPACE_WORKLOAD);
+    let cspace_wasm = lookup(opt3, CSPACE_WORKLOAD);
+    println!(
+        "| {CSPACE_WORKLOAD} | {} | – | – | {} | {} | {} |",
+        fmt_ms(cspace),
+        fmt_ms(cspace_wasm),
+        fmt_ratio(cspace_wasm, cspace),
+        fmt_ms(lookup(optz, CSPACE_WORKLOAD)),
     );
     if native.is_some() && baseline.is_some() {
         Ok(())

@@ -11,6 +11,7 @@ use crate::lessons::manipulability_planar::ManipulabilityPlanar;
 use crate::lessons::rigid_body_velocity::RigidBodyVelocity;
 use crate::lessons::rodrigues::Rodrigues;
 use crate::lessons::rotation_composition::RotationComposition;
+use crate::lessons::sampling_planners::SamplingPlanners;
 use crate::lessons::screws_and_twists::ScrewsAndTwists;
 
 /// A fresh instance of every lesson, in index order (grouped by chapter in the app).
@@ -29,6 +30,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         // Chapter 6.
         Box::<ConfigurationSpace>::default(),
         Box::<GraphSearch>::default(),
+        Box::<SamplingPlanners>::default(),
         // Appendix.
         Box::<ErrataLesson>::default(),
     ]

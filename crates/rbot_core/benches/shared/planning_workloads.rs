@@ -3,11 +3,13 @@
 //! exactly the same code on the same grid.
 //!
 //! The grid is `Grid::random(SIDE, SIDE, WALL_FRACTION, SEED)` with the two corners made free; the
-//! workload is one A* search (octile heuristic, no corner cutting) from `(0, 0)` to
-//! `(SIDE − 1, SIDE − 1)`. With this seed a path exists.
+//! first workload is one A* search (octile heuristic, no corner cutting) from `(0, 0)` to
+//! `(SIDE − 1, SIDE − 1)`. With this seed a path exists. The second rebuilds the 2R arm's C-space at
+//! 256 × 256 cells among three obstacles.
 
 use std::hint::black_box;
 
+use rbot_core::planning::cspace::{CSpace, Obstacle};
 use rbot_core::planning::grid::{Connectivity, Grid};
 use rbot_core::planning::{Algorithm, Heuristic, Outcome, Search};
 
@@ -58,6 +60,31 @@ pub fn astar(inputs: &PlanningInputs) -> (f64, usize) {
     (cost, search.expansions())
 }
 
+/// Cells per joint of the C-space workload (the `configuration_space` lesson's finest setting).
+pub const CSPACE_RESOLUTION: usize = 256;
+
+/// The obstacles of the C-space workload: two circles and a square, like the lesson's presets.
+pub fn cspace_obstacles() -> Vec<Obstacle> {
+    vec![
+        Obstacle::Circle {
+            center: (1.2, 0.9),
+            radius: 0.3,
+        },
+        Obstacle::Circle {
+            center: (-0.7, -1.2),
+            radius: 0.35,
+        },
+        Obstacle::Polygon(vec![(-1.6, 0.4), (-1.1, 0.4), (-1.1, 0.9), (-1.6, 0.9)]),
+    ]
+}
+
+/// One rebuild of the 2R arm's C-space at [`CSPACE_RESOLUTION`]² cells (what the lesson does on every
+/// frame of an obstacle drag): the blocked fraction, to keep the work observable.
+pub fn cspace_rebuild() -> f64 {
+    CSpace::new([1.0, 1.0], CSPACE_RESOLUTION, black_box(cspace_obstacles()))
+        .map_or(f64::NAN, |c| c.blocked_fraction())
+}
+
 /// One timed planning workload.
 pub struct PlanningWorkload {
     /// Criterion's benchmark id.
@@ -67,9 +94,17 @@ pub struct PlanningWorkload {
 }
 
 /// The planning workloads.
-pub const PLANNING_WORKLOADS: [PlanningWorkload; 1] = [PlanningWorkload {
-    name: "astar_octile_1000",
-    run: |x| {
-        black_box(astar(x));
+pub const PLANNING_WORKLOADS: [PlanningWorkload; 2] = [
+    PlanningWorkload {
+        name: "astar_octile_1000",
+        run: |x| {
+            black_box(astar(x));
+        },
     },
-}];
+    PlanningWorkload {
+        name: "cspace_256",
+        run: |_| {
+            black_box(cspace_rebuild());
+        },
+    },
+];

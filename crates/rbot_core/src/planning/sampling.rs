@@ -477,3 +477,337 @@ pub fn prm<S: SampleSpace>(
     let points = plan.states.iter().map(|&i| nodes[i]).collect();
     Some(finish(space, points, n, edges))
 }
+
+/// Which sampling planner a [`trace`] replays.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Planner {
+    /// [`rrt`].
+    Rrt,
+    /// [`rrt_connect`].
+    RrtConnect,
+    /// [`prm`].
+    Prm,
+}
+
+/// One node of a [`SamplingTrace`], in the order the planner added it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceNode {
+    /// Where the node is.
+    pub point: Point,
+    /// The tree it belongs to: 0 grows from the start, 1 from the goal (RRT-connect); always 0 for
+    /// RRT and PRM.
+    pub tree: u8,
+    /// How many steps must have run for it to exist: 0 for the roots, `k + 1` for what step `k`
+    /// (counted from 0) added (see [`SamplingTrace::steps`]).
+    pub step: usize,
+}
+
+/// One edge of a [`SamplingTrace`], in the order the planner added it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceEdge {
+    /// The end already in the tree (RRT) or the lower-numbered node (PRM).
+    pub from: Point,
+    /// The new end.
+    pub to: Point,
+    /// As [`TraceNode::tree`].
+    pub tree: u8,
+    /// As [`TraceNode::step`].
+    pub step: usize,
+}
+
+/// The growth history of one run of a sampling planner, for replaying it step by step.
+///
+/// Steps, counted from 0: for RRT and RRT-connect, step `k` is iteration `k` (one random draw, an
+/// extension and, for RRT-connect, the connect that follows it). For PRM, steps
+/// `0 … max_samples − 1` draw the samples, then step `max_samples + i` joins node `i` to its nearest
+/// neighbours (nodes 0 and 1 are the start and goal), and the roadmap is searched after the last
+/// step. Every recorded item carries how many steps must have run for it to exist (`k + 1` for
+/// step `k`), so the state after `m` steps is every item with `step ≤ m`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SamplingTrace {
+    /// The configuration drawn at each step, with `k + 1` for step `k` (RRT: the goal when the goal
+    /// bias picked it); PRM's connection steps draw none.
+    pub samples: Vec<(usize, Point)>,
+    /// Every node, in insertion order (the roots first, at step 0).
+    pub nodes: Vec<TraceNode>,
+    /// Every edge, in insertion order.
+    pub edges: Vec<TraceEdge>,
+    /// How many steps the planner ran (it stops at the step that finds a path).
+    pub steps: usize,
+    /// How many steps had run when the path was known (`None`: no path).
+    pub found_at: Option<usize>,
+    /// The path, equal to what [`rrt`], [`rrt_connect`] or [`prm`] return for the same input.
+    pub path: Option<SampledPath>,
+}
+
+/// Runs `planner` exactly as [`rrt`], [`rrt_connect`] or [`prm`] do (same random stream, same
+/// result) and records how the tree(s) or the roadmap grew. `None` when the input is invalid (start
+/// or goal not free, parameters out of range); a trace whose `path` is `None` when no path was
+/// found.
+///
+/// ```
+/// use rbot_core::planning::sampling::{Plane, Planner, SamplingParams, rrt, trace};
+/// let plane = Plane { min: (0.0, 0.0), max: (4.0, 4.0), obstacles: vec![] };
+/// let params = SamplingParams { seed: 7, ..Default::default() };
+/// let t = trace(Planner::Rrt, &plane, (0.5, 0.5), (3.5, 3.5), &params).unwrap();
+/// assert_eq!(t.path, rrt(&plane, (0.5, 0.5), (3.5, 3.5), &params));
+/// assert_eq!(t.found_at, Some(t.steps));
+/// ```
+pub fn trace<S: SampleSpace>(
+    planner: Planner,
+    space: &S,
+    start: Point,
+    goal: Point,
+    params: &SamplingParams,
+) -> Option<SamplingTrace> {
+    if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
+        return None;
+    }
+    Some(match planner {
+        Planner::Rrt => trace_rrt(space, start, goal, params),
+        Planner::RrtConnect => trace_connect(space, start, goal, params),
+        Planner::Prm => trace_prm(space, start, goal, params),
+    })
+}
+
+fn trace_rrt<S: SampleSpace>(
+    space: &S,
+    start: Point,
+    goal: Point,
+    params: &SamplingParams,
+) -> SamplingTrace {
+    let mut rng = SplitMix64::new(params.seed);
+    let mut tree = Tree::new(start);
+    let mut out = SamplingTrace {
+        samples: Vec::new(),
+        nodes: vec![TraceNode {
+            point: start,
+            tree: 0,
+            step: 0,
+        }],
+        edges: Vec::new(),
+        steps: 0,
+        found_at: None,
+        path: None,
+    };
+    for step in 0..params.max_samples {
+        out.steps = step + 1;
+        let q_rand = if rng.unit() < params.goal_bias {
+            goal
+        } else {
+            space.sample((rng.unit(), rng.unit()))
+        };
+        out.samples.push((step + 1, q_rand));
+        let near = tree.nearest(space, q_rand);
+        let q_new = space.steer(tree.points[near], q_rand, params.step);
+        if !space.motion_is_free(tree.points[near], q_new) {
+            continue;
+        }
+        let i = tree.add(q_new, near);
+        out.nodes.push(TraceNode {
+            point: q_new,
+            tree: 0,
+            step: step + 1,
+        });
+        out.edges.push(TraceEdge {
+            from: tree.points[near],
+            to: q_new,
+            tree: 0,
+            step: step + 1,
+        });
+        if space.distance(q_new, goal) <= params.goal_tolerance.max(1e-12)
+            && space.motion_is_free(q_new, goal)
+        {
+            let mut points = tree.branch(i);
+            if points.last() != Some(&goal) {
+                points.push(goal);
+            }
+            let edges = tree.edges().collect();
+            out.path = Some(finish(space, points, tree.points.len(), edges));
+            out.found_at = Some(step + 1);
+            break;
+        }
+    }
+    out
+}
+
+fn trace_connect<S: SampleSpace>(
+    space: &S,
+    start: Point,
+    goal: Point,
+    params: &SamplingParams,
+) -> SamplingTrace {
+    let mut rng = SplitMix64::new(params.seed);
+    let mut trees = [Tree::new(start), Tree::new(goal)];
+    let mut out = SamplingTrace {
+        samples: Vec::new(),
+        nodes: vec![
+            TraceNode {
+                point: start,
+                tree: 0,
+                step: 0,
+            },
+            TraceNode {
+                point: goal,
+                tree: 1,
+                step: 0,
+            },
+        ],
+        edges: Vec::new(),
+        steps: 0,
+        found_at: None,
+        path: None,
+    };
+    if space.motion_is_free(start, goal) && space.distance(start, goal) <= params.step {
+        out.edges.push(TraceEdge {
+            from: start,
+            to: goal,
+            tree: 0,
+            step: 1,
+        });
+        out.steps = 1;
+        out.found_at = Some(1);
+        out.path = Some(finish(space, vec![start, goal], 2, vec![(start, goal)]));
+        return out;
+    }
+    #[expect(clippy::cast_possible_truncation, reason = "a and b are 0 or 1")]
+    let tag = |t: usize| t as u8;
+    for round in 0..params.max_samples {
+        out.steps = round + 1;
+        let (a, b) = if round % 2 == 0 { (0, 1) } else { (1, 0) };
+        let q_rand = space.sample((rng.unit(), rng.unit()));
+        out.samples.push((round + 1, q_rand));
+        let near = trees[a].nearest(space, q_rand);
+        let q_new = space.steer(trees[a].points[near], q_rand, params.step);
+        if !space.motion_is_free(trees[a].points[near], q_new) {
+            continue;
+        }
+        let ia = trees[a].add(q_new, near);
+        out.nodes.push(TraceNode {
+            point: q_new,
+            tree: tag(a),
+            step: round + 1,
+        });
+        out.edges.push(TraceEdge {
+            from: trees[a].points[near],
+            to: q_new,
+            tree: tag(a),
+            step: round + 1,
+        });
+        let mut ib = trees[b].nearest(space, q_new);
+        for _ in 0..MAX_CONNECT_STEPS {
+            let from = trees[b].points[ib];
+            let q = space.steer(from, q_new, params.step);
+            if !space.motion_is_free(from, q) {
+                break;
+            }
+            ib = trees[b].add(q, ib);
+            out.nodes.push(TraceNode {
+                point: q,
+                tree: tag(b),
+                step: round + 1,
+            });
+            out.edges.push(TraceEdge {
+                from,
+                to: q,
+                tree: tag(b),
+                step: round + 1,
+            });
+            if space.distance(q, q_new) <= 1e-9 {
+                let mut from_a = trees[a].branch(ia);
+                let mut from_b = trees[b].branch(ib);
+                from_b.pop();
+                from_b.reverse();
+                from_a.extend(from_b);
+                if a == 1 {
+                    from_a.reverse();
+                }
+                let nodes = trees[0].points.len() + trees[1].points.len();
+                let edges = trees[0].edges().chain(trees[1].edges()).collect();
+                out.path = Some(finish(space, from_a, nodes, edges));
+                out.found_at = Some(round + 1);
+                return out;
+            }
+        }
+    }
+    out
+}
+
+fn trace_prm<S: SampleSpace>(
+    space: &S,
+    start: Point,
+    goal: Point,
+    params: &SamplingParams,
+) -> SamplingTrace {
+    let mut rng = SplitMix64::new(params.seed);
+    let mut nodes = vec![start, goal];
+    let mut out = SamplingTrace {
+        samples: Vec::new(),
+        nodes: vec![
+            TraceNode {
+                point: start,
+                tree: 0,
+                step: 0,
+            },
+            TraceNode {
+                point: goal,
+                tree: 0,
+                step: 0,
+            },
+        ],
+        edges: Vec::new(),
+        steps: params.max_samples,
+        found_at: None,
+        path: None,
+    };
+    for step in 0..params.max_samples {
+        let q = space.sample((rng.unit(), rng.unit()));
+        out.samples.push((step + 1, q));
+        if space.is_free(q) {
+            nodes.push(q);
+            out.nodes.push(TraceNode {
+                point: q,
+                tree: 0,
+                step: step + 1,
+            });
+        }
+    }
+    let n = nodes.len();
+    out.steps = params.max_samples + n;
+    let k = params.neighbours.max(1).min(n - 1);
+    let mut adjacency = vec![Vec::new(); n];
+    let mut edges = Vec::new();
+    let mut order: Vec<(f64, usize)> = Vec::with_capacity(n);
+    for i in 0..n {
+        order.clear();
+        order.extend(
+            (0..n)
+                .filter(|&j| j != i)
+                .map(|j| (space.distance(nodes[i], nodes[j]), j)),
+        );
+        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for &(d, j) in order.iter().take(k) {
+            if adjacency[i].iter().any(|&(y, _)| y == j) {
+                continue;
+            }
+            if space.motion_is_free(nodes[i], nodes[j]) {
+                adjacency[i].push((j, d));
+                adjacency[j].push((i, d));
+                edges.push((nodes[i], nodes[j]));
+                out.edges.push(TraceEdge {
+                    from: nodes[i],
+                    to: nodes[j],
+                    tree: 0,
+                    step: params.max_samples + i + 1,
+                });
+            }
+        }
+    }
+    let roadmap = Roadmap { adjacency };
+    if let Some(plan) = Search::new(&roadmap, Algorithm::Dijkstra).run_to_plan() {
+        let points = plan.states.iter().map(|&i| nodes[i]).collect();
+        out.path = Some(finish(space, points, n, edges));
+        out.found_at = Some(out.steps);
+    }
+    out
+}

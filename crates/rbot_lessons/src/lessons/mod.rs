@@ -9,4 +9,5 @@ pub mod manipulability_planar;
 pub mod rigid_body_velocity;
 pub mod rodrigues;
 pub mod rotation_composition;
+pub mod sampling_planners;
 pub mod screws_and_twists;
