@@ -110,7 +110,10 @@ fn pickers_and_sliders_change_the_planner() {
     h.get_by_role_and_label(Role::Slider, "step size")
         .set_value_accesskit(5.0);
     h.run();
-    assert!((h.state().params().step - 2.0).abs() < 1e-12, "bounded by the slider");
+    assert!(
+        (h.state().params().step - 2.0).abs() < 1e-12,
+        "bounded by the slider"
+    );
     click(&mut h, "Narrow passage");
     assert_eq!(h.state().preset(), Preset::Narrow);
     click(&mut h, "Arm C-space");
