@@ -3,6 +3,7 @@
 
 use crate::Lesson;
 use crate::lessons::configuration_space::ConfigurationSpace;
+use crate::lessons::discrete_planning::DiscretePlanning;
 use crate::lessons::errata::ErrataLesson;
 use crate::lessons::euler_angles::EulerAngles;
 use crate::lessons::graph_search::GraphSearch;
@@ -30,6 +31,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         // Chapter 6.
         Box::<ConfigurationSpace>::default(),
         Box::<GraphSearch>::default(),
+        Box::<DiscretePlanning>::default(),
         Box::<SamplingPlanners>::default(),
         // Appendix.
         Box::<ErrataLesson>::default(),

@@ -190,7 +190,8 @@ impl AlgKind {
         }
     }
 
-    fn key(self) -> &'static str {
+    /// The URL key of the policy.
+    pub(crate) fn key(self) -> &'static str {
         match self {
             Self::Bfs => "bfs",
             Self::Dfs => "dfs",
@@ -215,11 +216,13 @@ impl AlgKind {
         }
     }
 
-    fn uses_heuristic(self) -> bool {
+    /// Whether the policy uses a heuristic.
+    pub(crate) fn uses_heuristic(self) -> bool {
         matches!(self, Self::AStar | Self::WeightedAStar | Self::Greedy)
     }
 
-    fn order(self) -> &'static str {
+    /// How the policy orders Q.
+    pub(crate) fn order(self) -> &'static str {
         match self {
             Self::Bfs => "first in, first out",
             Self::Dfs => "last in, first out",
@@ -337,7 +340,8 @@ pub enum EventKind {
 }
 
 impl EventKind {
-    fn of(e: &SearchEvent) -> Self {
+    /// The kind of a search event.
+    pub(crate) fn of(e: &SearchEvent) -> Self {
         match e {
             SearchEvent::Expanded { .. } => Self::Expanded,
             SearchEvent::Discovered { .. } => Self::Discovered,

@@ -1,6 +1,7 @@
 //! One module per lesson.
 
 pub mod configuration_space;
+pub mod discrete_planning;
 pub mod errata;
 pub mod euler_angles;
 pub mod graph_search;
