@@ -82,7 +82,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
     );
     for line in out
         .lines()
-        .filter(|l| l.starts_with("first-frame") || l.starts_with("drag-fps"))
+        .filter(|l| {
+            l.starts_with("first-frame") || l.starts_with("drag-fps") || l.starts_with("play-fps")
+        })
     {
         println!("| {line} |");
     }
