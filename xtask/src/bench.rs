@@ -80,12 +80,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
         "| release wasm, gzip -9 | {:.2} MB ({gz} bytes) |",
         gz as f64 / 1e6
     );
-    for line in out
-        .lines()
-        .filter(|l| {
-            l.starts_with("first-frame") || l.starts_with("drag-fps") || l.starts_with("play-fps")
-        })
-    {
+    for line in out.lines().filter(|l| {
+        l.starts_with("first-frame") || l.starts_with("drag-fps") || l.starts_with("play-fps")
+    }) {
         println!("| {line} |");
     }
     Ok(())
