@@ -720,7 +720,7 @@ impl DiscretePlanning {
         self.drawn.get(i).copied()
     }
 
-    /// Adds the edge picked[0] → picked[1] with `new_cost`.
+    /// Adds the edge `picked[0] → picked[1]` with `new_cost`.
     pub fn add_edge(&mut self) {
         let [a, b] = self.picked[..] else {
             self.message = Some("Pick two nodes first (click them in the graph).".to_owned());
@@ -738,7 +738,7 @@ impl DiscretePlanning {
         self.edited();
     }
 
-    /// Removes every edge picked[0] → picked[1].
+    /// Removes every edge `picked[0] → picked[1]`.
     pub fn remove_edge(&mut self) {
         let [a, b] = self.picked[..] else {
             self.message = Some("Pick two nodes first (click them in the graph).".to_owned());
