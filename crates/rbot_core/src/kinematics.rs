@@ -1,4 +1,5 @@
-//! Forward kinematics and Jacobians.
+//! Forward kinematics and Jacobians: planar arms (below) and spatial serial chains by the product of
+//! exponentials ([`serial`], re-exported here: [`fk_space`], [`jacobian_space`], [`chain_state`] …).
 //!
 //! ## Planar serial arms
 //! A planar arm with revolute joints has link lengths `l₁ … lₙ` and joint angles `θ₁ … θₙ`; joint `i`
@@ -19,6 +20,9 @@
 //! (4.5.1a) and (4.5.3) have mistakes here; [`crate::errata`] checks the corrected forms numerically.
 
 use nalgebra::DMatrix;
+
+pub mod serial;
+pub use serial::*;
 
 /// The largest number of links a [`PlanarArm`] accepts (a bound on what a user can ask for).
 pub const MAX_PLANAR_LINKS: usize = 16;

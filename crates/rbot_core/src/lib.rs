@@ -32,7 +32,10 @@
 //!   points, motion under a constant twist.
 //! - [`mr`]: the Modern Robotics library's chapter-3 functions under their book names (as doc
 //!   aliases), as thin wrappers over the modules above.
-//! - [`kinematics`]: planar forward kinematics and Jacobians.
+//! - [`robot`]: serial chains — joints, space and body screw axes, the home pose `M`, limits, link
+//!   frames and shapes to draw.
+//! - [`kinematics`]: forward kinematics (space and body product of exponentials, every link frame) and
+//!   space, body and geometric Jacobians; planar arms.
 //! - [`manipulability`]: singular values, Yoshikawa's measure, condition number, isotropy, velocity and
 //!   force ellipsoids.
 //! - [`errata`]: mistakes found in the course notes, each with a numerical check of the correction.
@@ -48,6 +51,7 @@ pub mod kinematics;
 pub mod manipulability;
 pub mod mr;
 pub mod planning;
+pub mod robot;
 pub mod rotation;
 pub mod screw;
 pub mod se3;

@@ -12,9 +12,9 @@
 //! - [`axis_ang3`] and [`axis_ang6`] of a zero vector return `(0, 0)` instead of dividing by zero;
 //! - [`distance_to_so3`] and [`distance_to_se3`] return `∞` where the book returns `1e9`.
 
-use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
+use nalgebra::{DVector, Matrix3, Matrix4, Matrix6, Matrix6xX, Vector3, Vector6};
 
-use crate::{screw, se3, so3};
+use crate::{kinematics, screw, se3, so3};
 
 /// `R⁻¹ = Rᵀ` for a rotation.
 #[doc(alias = "RotInv")]
@@ -166,6 +166,54 @@ pub fn test_if_so3(mat: &Matrix3<f64>) -> bool {
 #[doc(alias = "TestIfSE3")]
 pub fn test_if_se3(mat: &Matrix4<f64>) -> bool {
     distance_to_se3(mat) < TEST_TOLERANCE
+}
+
+/// `T(θ) = M e^{[B₁]θ₁}⋯e^{[Bₙ]θₙ}`, forward kinematics in the body frame (MR's `FKinBody`;
+/// [`crate::kinematics::poe_body`]).
+///
+/// # Panics
+/// If `thetalist` has more entries than `blist` has columns.
+#[doc(alias = "FKinBody")]
+pub fn fkin_body(
+    m: &Matrix4<f64>,
+    blist: &Matrix6xX<f64>,
+    thetalist: &DVector<f64>,
+) -> Matrix4<f64> {
+    kinematics::poe_body(m, blist, thetalist)
+}
+
+/// `T(θ) = e^{[S₁]θ₁}⋯e^{[Sₙ]θₙ} M`, forward kinematics in the space frame (MR's `FKinSpace`;
+/// [`crate::kinematics::poe_space`]).
+///
+/// # Panics
+/// If `thetalist` has more entries than `slist` has columns.
+#[doc(alias = "FKinSpace")]
+pub fn fkin_space(
+    m: &Matrix4<f64>,
+    slist: &Matrix6xX<f64>,
+    thetalist: &DVector<f64>,
+) -> Matrix4<f64> {
+    kinematics::poe_space(m, slist, thetalist)
+}
+
+/// The body Jacobian `Jᵇ(θ)`, column `i` = `Ad_{e^{−[Bₙ]θₙ}⋯e^{−[Bᵢ₊₁]θᵢ₊₁}} Bᵢ` (MR's
+/// `JacobianBody`; [`crate::kinematics::body_jacobian`]).
+///
+/// # Panics
+/// If `thetalist.len()` differs from the number of columns of `blist`.
+#[doc(alias = "JacobianBody")]
+pub fn jacobian_body(blist: &Matrix6xX<f64>, thetalist: &DVector<f64>) -> Matrix6xX<f64> {
+    kinematics::body_jacobian(blist, thetalist)
+}
+
+/// The space Jacobian `Jˢ(θ)`, column `i` = `Ad_{e^{[S₁]θ₁}⋯e^{[Sᵢ₋₁]θᵢ₋₁}} Sᵢ` (MR's
+/// `JacobianSpace`; [`crate::kinematics::space_jacobian`]).
+///
+/// # Panics
+/// If `thetalist.len()` differs from the number of columns of `slist`.
+#[doc(alias = "JacobianSpace")]
+pub fn jacobian_space(slist: &Matrix6xX<f64>, thetalist: &DVector<f64>) -> Matrix6xX<f64> {
+    kinematics::space_jacobian(slist, thetalist)
 }
 
 #[cfg(test)]
