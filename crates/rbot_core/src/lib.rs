@@ -38,6 +38,8 @@
 //!   space, body and geometric Jacobians; planar arms.
 //! - [`manipulability`]: singular values, Yoshikawa's measure, condition number, isotropy, velocity and
 //!   force ellipsoids.
+//! - [`mobility`]: the Grübler–Kutzbach mobility criterion `M = d(N − 1 − J) + Σfᵢ` on body–joint
+//!   graphs (loops, idle freedoms, redundant constraints), lower-pair table, presets, random exercises.
 //! - [`errata`]: mistakes found in the course notes, each with a numerical check of the correction.
 //! - [`angles`]: wrapping and degree/radian helpers.
 //! - [`planning`]: discrete planning — the model `(X, U(x), f, x_I, X_G)`, the generic forward
@@ -49,6 +51,7 @@ pub mod angles;
 pub mod errata;
 pub mod kinematics;
 pub mod manipulability;
+pub mod mobility;
 pub mod mr;
 pub mod planning;
 pub mod robot;
