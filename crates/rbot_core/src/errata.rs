@@ -685,6 +685,335 @@ pub fn check_adjoint_blocks(t0: &Matrix4<f64>, vb: &Vector6<f64>, time: f64) -> 
     }
 }
 
+// ─────────────────────────── Chapter 4: manipulator kinematics (4.1–4.7) ───────────────────────────
+
+/// (4.1.3): the twist of a revolute joint.
+pub const REVOLUTE_TWIST: Erratum = Erratum {
+    location: "(4.1.3)",
+    notes_say: "ξ = (−ω × q, q): the point q in place of the axis ω",
+    correct: "ξ = (−ω × q, ω) in (v, ω) order, i.e. S = [ω; −ω × q] in the app's [ω; v] order",
+};
+
+/// (4.1.7): the body screw axes.
+pub const BODY_SCREWS: Erratum = Erratum {
+    location: "(4.1.7)",
+    notes_say: "B̂ᵢ = g⁻¹ ξ̂ᵢ gⁱ (an undefined right factor; read as M⁻¹[Sᵢ])",
+    correct: "[Bᵢ] = M⁻¹ [Sᵢ] M, i.e. Bᵢ = Ad_(M⁻¹) Sᵢ with M = g_st(0)",
+};
+
+/// Table 4.1, (4.2.1)–(4.2.5): the Torobo arm's screw table.
+pub const TOROBO_TABLE: Erratum = Erratum {
+    location: "Table 4.1, (4.2.1)–(4.2.5)",
+    notes_say: "ω = (0, 0, l₁ + … + lᵢ) and v = 0 for every joint (columns swapped; all axes along z through the base)",
+    correct: "unit ω with v = −ω × q, and axes that alternate as in a real 7-DOF arm (the app's Torobo-like preset)",
+};
+
+/// (4.2.6): the rotation of a chain of z rotations.
+pub const Z_ROTATION_SIGN: Erratum = Erratum {
+    location: "(4.2.6)",
+    notes_say: "R(θ) = [[c, s, 0], [s, c, 0], [0, 0, 1]] (+sin in entry (1,2))",
+    correct: "R(θ) = [[c, −s, 0], [s, c, 0], [0, 0, 1]] with c, s of θ₁ + … + θ₇",
+};
+
+/// (4.6.4): the columns of the space Jacobian.
+pub const SPACE_JACOBIAN_COLUMNS: Erratum = Erratum {
+    location: "(4.6.4)",
+    notes_say: "ξ′ᵢ = Ad of e^[ξ₁]θ₁ ⋯ e^[ξ(l−1)]θ(l−1) for every column",
+    correct: "column i uses Ad of e^[S₁]θ₁ ⋯ e^[S(i−1)]θ(i−1) (only the joints before it)",
+};
+
+/// (4.6.6b): the columns of the body Jacobian.
+pub const BODY_JACOBIAN_COLUMNS: Erratum = Erratum {
+    location: "(4.6.6b)",
+    notes_say: "ξ*ᵢ = Ad of e^[ξ₁]θ₁ ⋯ e^[ξ(l−1)]θ(l−1) ξᵢ (the spatial product)",
+    correct: "Jᵇᵢ = Ad_(e^−[Bₙ]θₙ ⋯ e^−[B(i+1)]θ(i+1)) Bᵢ = Ad⁻¹ of (e^[Sᵢ]θᵢ ⋯ e^[Sₙ]θₙ M) applied to Sᵢ",
+};
+
+/// (4.6.10): joint rates from a desired twist.
+pub const JACOBIAN_INVERSE: Erratum = Erratum {
+    location: "(4.6.10)",
+    notes_say: "θ̇ = (Jˢ)⁻¹ ηˢ",
+    correct: "only for a square, non-singular J; otherwise the pseudo-inverse J⁺ (least squares) or damped least squares",
+};
+
+/// (4.7.4): the shoulder angle of the 2R inverse kinematics.
+pub const IK_2R_BETA: Erratum = Erratum {
+    location: "(4.7.4)",
+    notes_say: "β = acos((r² + l₁² − l₂²)/(2 l₁ l₂))",
+    correct: "β = acos((r² + l₁² − l₂²)/(2 l₁ r)) (the law of cosines in the triangle with sides l₁, l₂, r)",
+};
+
+/// The chapter-4 kinematics errata, in the notes' order.
+pub const CHAPTER_4: [Erratum; 8] = [
+    REVOLUTE_TWIST,
+    BODY_SCREWS,
+    TOROBO_TABLE,
+    Z_ROTATION_SIGN,
+    SPACE_JACOBIAN_COLUMNS,
+    BODY_JACOBIAN_COLUMNS,
+    JACOBIAN_INVERSE,
+    IK_2R_BETA,
+];
+
+/// Checks [`REVOLUTE_TWIST`] for a revolute joint about the unit axis `ω = omega/‖omega‖` through `q`:
+/// the reference is the velocity field of the rotation, `ẋ = ω × (x − q)`, at the point `x`; each
+/// candidate twist `[ω′; v′]` moves `x` with `v′ + ω′ × x`. The notes' twist puts `q` where `ω` goes.
+/// Euclidean deviations of the velocity at `x`.
+///
+/// # Errors
+/// [`AxisError`] for a zero or non-finite axis.
+pub fn check_revolute_twist(
+    omega: &Vector3<f64>,
+    q: &Vector3<f64>,
+    x: &Vector3<f64>,
+) -> Result<ErratumCheck, AxisError> {
+    let w = so3::unit_axis(omega)?;
+    let reference = w.cross(&(x - q));
+    let v = -w.cross(q);
+    let notes = v + q.cross(x);
+    let corrected = v + w.cross(x);
+    Ok(ErratumCheck {
+        erratum: REVOLUTE_TWIST,
+        what: "velocity of a point under the joint's twist, against ω × (x − q)",
+        notes_deviation: (notes - reference).norm(),
+        corrected_deviation: (corrected - reference).norm(),
+    })
+}
+
+/// Checks [`BODY_SCREWS`] for one joint with screw `s` and home pose `m`, at `theta`: the reference is
+/// the space form `e^{[S]θ} M`; the body form `M e^{[B]θ}` is evaluated with `[B] = M⁻¹[S]M`
+/// ([`se3::adjoint`]) and with the notes' `M⁻¹[S]` (its exponential by the power series, since it is
+/// not in se(3)). Frobenius deviations.
+pub fn check_body_screws(s: &Vector6<f64>, m: &Matrix4<f64>, theta: f64) -> ErratumCheck {
+    let reference = se3::exp(&(s * theta)) * m;
+    let m_inv = se3::inverse(m);
+    let b = se3::adjoint(&m_inv) * s;
+    let corrected = m * se3::exp(&(b * theta));
+    let notes = m * series_exp4(&(m_inv * se3::hat(s) * theta));
+    ErratumCheck {
+        erratum: BODY_SCREWS,
+        what: "body form M e^[B]θ against the space form e^[S]θ M",
+        notes_deviation: (notes - reference).norm(),
+        corrected_deviation: (corrected - reference).norm(),
+    }
+}
+
+/// The notes' Table 4.1 for link lengths `l₁ … l₆` (`l₀` unused): joint `i` has `ω = (0, 0, Lᵢ)`
+/// with `L₁ = 0`, `Lᵢ = l₁ + … + l_(i−1)`, and `v = 0`, as printed.
+pub fn notes_torobo_screws(lengths: &[f64; 6]) -> nalgebra::Matrix6xX<f64> {
+    let mut s = nalgebra::Matrix6xX::zeros(7);
+    let mut sum = 0.0;
+    for i in 0..7 {
+        s[(2, i)] = sum;
+        if i < 6 {
+            sum += lengths[i];
+        }
+    }
+    s
+}
+
+/// Checks [`TOROBO_TABLE`]: the rank of the space Jacobian (6 for an arm that can move its tool in
+/// every direction) at `theta`, for the notes' table ([`notes_torobo_screws`]) and for `corrected`
+/// (the app's Torobo-like preset's screws). Deviations are `6 − rank`: the notes' axes are all
+/// parallel to z and through the base axis, so `rank ≤ 1`.
+///
+/// # Panics
+/// If `theta` does not have 7 entries or `corrected` does not have 7 columns.
+pub fn check_torobo_table(
+    lengths: &[f64; 6],
+    corrected: &nalgebra::Matrix6xX<f64>,
+    theta: &DVector<f64>,
+) -> ErratumCheck {
+    let rank = |j: nalgebra::Matrix6xX<f64>| {
+        let d = DMatrix::from_column_slice(6, j.ncols(), j.as_slice());
+        analyze(&d).map_or(0, |m| m.rank)
+    };
+    let notes = crate::kinematics::space_jacobian(&notes_torobo_screws(lengths), theta);
+    let ours = crate::kinematics::space_jacobian(corrected, theta);
+    ErratumCheck {
+        erratum: TOROBO_TABLE,
+        what: "6 − rank of the space Jacobian (0 when the tool can move in every direction)",
+        notes_deviation: 6.0 - rank(notes) as f64,
+        corrected_deviation: 6.0 - rank(ours) as f64,
+    }
+}
+
+/// Checks [`Z_ROTATION_SIGN`] for angles `θ₁ … θ₇`: the reference is the product of the seven
+/// rotations about z ([`so3::exp`] of each); Frobenius deviations of the printed and the corrected
+/// matrix of the summed angle.
+pub fn check_z_rotation_sign(angles: &[f64]) -> ErratumCheck {
+    let reference = angles.iter().fold(Matrix3::identity(), |r, &a| {
+        r * so3::exp(&(Vector3::z() * a))
+    });
+    let (s, c) = angles.iter().sum::<f64>().sin_cos();
+    let notes = Matrix3::new(c, s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+    let corrected = Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+    ErratumCheck {
+        erratum: Z_ROTATION_SIGN,
+        what: "R of the summed angle against the product of the z rotations",
+        notes_deviation: (notes - reference).norm(),
+        corrected_deviation: (corrected - reference).norm(),
+    }
+}
+
+/// The space (or, with `body`, the body) Jacobian by central finite differences of the space form:
+/// column `i` is `log(T(θ + h eᵢ) T(θ − h eᵢ)⁻¹)^∨ / 2h` (space) or `log(T(θ − h eᵢ)⁻¹ T(θ + h eᵢ))^∨ / 2h`
+/// (body) — a reference independent of the closed forms.
+pub fn finite_difference_jacobian(
+    m: &Matrix4<f64>,
+    slist: &nalgebra::Matrix6xX<f64>,
+    theta: &DVector<f64>,
+    body: bool,
+) -> nalgebra::Matrix6xX<f64> {
+    let h = 1e-6;
+    let n = theta.len();
+    let mut j = nalgebra::Matrix6xX::zeros(n);
+    for i in 0..n {
+        let mut plus = theta.clone();
+        let mut minus = theta.clone();
+        plus[i] += h;
+        minus[i] -= h;
+        let tp = crate::kinematics::poe_space(m, slist, &plus);
+        let tm = crate::kinematics::poe_space(m, slist, &minus);
+        let rel = if body {
+            se3::inverse(&tm) * tp
+        } else {
+            tp * se3::inverse(&tm)
+        };
+        j.set_column(i, &(se3::log(&rel) / (2.0 * h)));
+    }
+    j
+}
+
+/// Checks [`SPACE_JACOBIAN_COLUMNS`] for the chain `(m, slist)` at `theta`: the reference is
+/// [`finite_difference_jacobian`]; the notes' form maps every column `i ≥ 2` with the product of the
+/// first `n − 1` exponentials; the corrected one is [`crate::kinematics::space_jacobian`]. Frobenius
+/// deviations (the finite differences are good to about `1e-8`).
+///
+/// # Panics
+/// If `theta.len()` differs from the number of columns of `slist`.
+pub fn check_space_jacobian_columns(
+    m: &Matrix4<f64>,
+    slist: &nalgebra::Matrix6xX<f64>,
+    theta: &DVector<f64>,
+) -> ErratumCheck {
+    let reference = finite_difference_jacobian(m, slist, theta, false);
+    let n = theta.len();
+    let mut head = theta.clone();
+    if n > 0 {
+        head[n - 1] = 0.0;
+    }
+    let all_but_last = crate::kinematics::poe_space(&Matrix4::identity(), slist, &head);
+    let ad = se3::adjoint(&all_but_last);
+    let mut notes = nalgebra::Matrix6xX::zeros(n);
+    for i in 0..n {
+        let s: Vector6<f64> = slist.fixed_view::<6, 1>(0, i).into_owned();
+        notes.set_column(i, &if i == 0 { s } else { ad * s });
+    }
+    ErratumCheck {
+        erratum: SPACE_JACOBIAN_COLUMNS,
+        what: "space Jacobian against finite differences of the forward kinematics",
+        notes_deviation: (notes - &reference).norm(),
+        corrected_deviation: (crate::kinematics::space_jacobian(slist, theta) - reference).norm(),
+    }
+}
+
+/// Checks [`BODY_JACOBIAN_COLUMNS`] for the chain `(m, slist)` at `theta`: the reference is the body
+/// [`finite_difference_jacobian`]; the notes' columns are `Ad_(e^[S₁]θ₁⋯e^[S(n−1)]θ(n−1)) Sᵢ` (the
+/// spatial product, as printed); the corrected ones [`crate::kinematics::body_jacobian`] of
+/// `Bᵢ = Ad_(M⁻¹) Sᵢ`. Frobenius deviations.
+///
+/// # Panics
+/// If `theta.len()` differs from the number of columns of `slist`.
+pub fn check_body_jacobian_columns(
+    m: &Matrix4<f64>,
+    slist: &nalgebra::Matrix6xX<f64>,
+    theta: &DVector<f64>,
+) -> ErratumCheck {
+    let reference = finite_difference_jacobian(m, slist, theta, true);
+    let n = theta.len();
+    let mut head = theta.clone();
+    if n > 0 {
+        head[n - 1] = 0.0;
+    }
+    let ad = se3::adjoint(&crate::kinematics::poe_space(
+        &Matrix4::identity(),
+        slist,
+        &head,
+    ));
+    let notes = ad * slist;
+    let blist = se3::adjoint(&se3::inverse(m)) * slist;
+    ErratumCheck {
+        erratum: BODY_JACOBIAN_COLUMNS,
+        what: "body Jacobian against finite differences of the forward kinematics",
+        notes_deviation: (notes - &reference).norm(),
+        corrected_deviation: (crate::kinematics::body_jacobian(&blist, theta) - reference).norm(),
+    }
+}
+
+/// Checks [`JACOBIAN_INVERSE`] for a Jacobian `j` (`6 × n`) and a desired twist: the reference is the
+/// twist itself; the corrected rates `θ̇ = J⁺ η` (SVD pseudo-inverse) reproduce it when it is reachable
+/// (`‖J θ̇ − η‖`, the least-squares residual otherwise); the notes' `J⁻¹ η` exists only for a square,
+/// invertible `J` — its deviation is `∞` otherwise (a 6 × 7 arm, or a singular configuration).
+pub fn check_jacobian_inverse(j: &nalgebra::Matrix6xX<f64>, twist: &Vector6<f64>) -> ErratumCheck {
+    let d = DMatrix::from_column_slice(6, j.ncols(), j.as_slice());
+    let eta = DVector::from_column_slice(twist.as_slice());
+    let notes = if d.is_square() {
+        d.clone()
+            .try_inverse()
+            .filter(|inv| inv.iter().all(|x| x.is_finite()))
+            .map_or(f64::INFINITY, |inv| (&d * (inv * &eta) - &eta).norm())
+    } else {
+        f64::INFINITY
+    };
+    let svd = d.clone().svd(true, true);
+    let tol = crate::manipulability::rank_tolerance(svd.singular_values.max());
+    let corrected = svd
+        .pseudo_inverse(tol)
+        .map_or(f64::INFINITY, |pinv| (&d * (pinv * &eta) - &eta).norm());
+    ErratumCheck {
+        erratum: JACOBIAN_INVERSE,
+        what: "J θ̇ against the desired twist (∞ where the inverse does not exist)",
+        notes_deviation: notes,
+        corrected_deviation: corrected,
+    }
+}
+
+/// The notes' 2R inverse kinematics (4.7.3)–(4.7.4) with `β` as printed (`printed = true`) or
+/// corrected: `θ₂ = π ∓ α`, `α = acos((l₁² + l₂² − r²)/(2 l₁ l₂))`, `θ₁ = atan2(y, x) ± β` with
+/// matching signs. Returns both branches (`NaN` where an `acos` argument leaves `[−1, 1]`).
+pub fn notes_ik_2r(l1: f64, l2: f64, x: f64, y: f64, printed: bool) -> [[f64; 2]; 2] {
+    let r = x.hypot(y);
+    let alpha = ((l1 * l1 + l2 * l2 - r * r) / (2.0 * l1 * l2)).acos();
+    let denominator = if printed { 2.0 * l1 * l2 } else { 2.0 * l1 * r };
+    let beta = ((r * r + l1 * l1 - l2 * l2) / denominator).acos();
+    let phi = y.atan2(x);
+    [[phi - beta, PI - alpha], [phi + beta, PI + alpha]]
+}
+
+/// Checks [`IK_2R_BETA`] for the target `(x, y)` of a 2R arm: the reference is the target; each form's
+/// two branches are put through the forward kinematics and the larger tip error is the deviation
+/// (`NaN` — no angle at all — when the printed `acos` argument leaves `[−1, 1]`).
+pub fn check_ik_2r_beta(l1: f64, l2: f64, x: f64, y: f64) -> ErratumCheck {
+    let error = |sols: [[f64; 2]; 2]| {
+        sols.iter()
+            .map(|s| {
+                let (px, py, _) = planar_fk(&[l1, l2], s);
+                (px - x).hypot(py - y)
+            })
+            .fold(
+                0.0,
+                |a: f64, e| if e.is_nan() { f64::NAN } else { a.max(e) },
+            )
+    };
+    ErratumCheck {
+        erratum: IK_2R_BETA,
+        what: "tip of both IK branches against the target",
+        notes_deviation: error(notes_ik_2r(l1, l2, x, y, true)),
+        corrected_deviation: error(notes_ik_2r(l1, l2, x, y, false)),
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
@@ -759,5 +1088,89 @@ mod tests {
         // Near, but checkable: still exact.
         let c = check_ellipsoid(&[1.0, 1.0, 1.0], &[0.0, 1e-3, 0.0], 64).unwrap();
         assert!(c.corrected_deviation < 1e-6, "{c:?}");
+    }
+
+    #[test]
+    fn every_chapter_4_erratum_is_confirmed_at_a_generic_configuration() {
+        use crate::robot::{JointKind, Robot};
+        // A 6R arm with offsets (shoulder, elbow and wrist axes in several directions).
+        let axes = [
+            (
+                JointKind::Revolute,
+                Vector3::z(),
+                Vector3::new(0.0, 0.0, 0.3),
+            ),
+            (
+                JointKind::Revolute,
+                Vector3::y(),
+                Vector3::new(0.0, 0.1, 0.3),
+            ),
+            (
+                JointKind::Revolute,
+                Vector3::y(),
+                Vector3::new(0.4, 0.1, 0.3),
+            ),
+            (
+                JointKind::Revolute,
+                Vector3::x(),
+                Vector3::new(0.7, 0.0, 0.35),
+            ),
+            (
+                JointKind::Revolute,
+                Vector3::y(),
+                Vector3::new(0.7, 0.0, 0.35),
+            ),
+            (
+                JointKind::Prismatic,
+                Vector3::x(),
+                Vector3::new(0.8, 0.0, 0.35),
+            ),
+        ];
+        let mut m = Matrix4::identity();
+        m[(0, 3)] = 0.9;
+        m[(2, 3)] = 0.35;
+        let arm = Robot::from_axes("test", &axes, m).unwrap();
+        let theta = DVector::from_vec(vec![0.3, -0.7, 1.1, 0.4, -0.9, 0.2]);
+        let j = crate::kinematics::space_jacobian(arm.space_screws(), &theta);
+        // The corrected Torobo-like table: alternating z / y axes up a column.
+        let mut alt = nalgebra::Matrix6xX::zeros(7);
+        for i in 0..7 {
+            let w = if i % 2 == 0 {
+                Vector3::z()
+            } else {
+                Vector3::y()
+            };
+            let q = Vector3::new(0.0, 0.0, 0.3 * i as f64);
+            alt.set_column(i, &crate::robot::revolute_screw(&w, &q));
+        }
+        let theta7 = DVector::from_vec(vec![0.2, 0.5, -0.3, 0.9, 0.4, -0.6, 0.1]);
+        let checks = [
+            check_revolute_twist(
+                &Vector3::new(0.2, 1.0, -0.3),
+                &Vector3::new(1.0, -0.5, 2.0),
+                &Vector3::new(0.3, 0.3, -1.0),
+            )
+            .unwrap(),
+            check_body_screws(&arm.space_screw(1), &m, 0.8),
+            check_torobo_table(&[0.3, 0.3, 0.3, 0.3, 0.3, 0.3], &alt, &theta7),
+            check_z_rotation_sign(&[0.2, 0.3, -0.1, 0.4, 0.1, 0.2, 0.3]),
+            check_space_jacobian_columns(&m, arm.space_screws(), &theta),
+            check_body_jacobian_columns(&m, arm.space_screws(), &theta),
+            check_jacobian_inverse(
+                &crate::kinematics::space_jacobian(&alt, &theta7),
+                &Vector6::new(0.1, -0.2, 0.3, 0.5, 0.1, -0.4),
+            ),
+            check_ik_2r_beta(1.0, 0.8, 1.2, 0.7),
+        ];
+        for (check, erratum) in checks.iter().zip(CHAPTER_4) {
+            assert_eq!(check.erratum, erratum);
+            assert!(check.confirms(1e-6), "{check:?}");
+        }
+        // A square, regular Jacobian: both forms of (4.6.10) agree.
+        let c = check_jacobian_inverse(&j, &Vector6::new(0.1, -0.2, 0.3, 0.5, 0.1, -0.4));
+        assert!(
+            c.notes_deviation < 1e-9 && c.corrected_deviation < 1e-9,
+            "{c:?}"
+        );
     }
 }
