@@ -20,6 +20,8 @@ use nalgebra::{DVector, Matrix4, Matrix6xX, Vector3, Vector6};
 
 use crate::{se3, so3};
 
+pub mod presets;
+
 /// The most joints a robot may have (a bound on what a loaded file can ask for).
 pub const MAX_JOINTS: usize = 64;
 
