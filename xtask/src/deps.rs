@@ -1,11 +1,14 @@
 //! `cargo xtask check-deps`: the layering of ARCHITECTURE.md, enforced with `cargo tree`.
 //!
-//! - `rbot_core` depends directly on nalgebra and thiserror only, and on nothing of UI or web
-//!   (egui, eframe, wgpu, winit, web-sys, js-sys, wasm-bindgen), on any target.
+//! - `rbot_core` depends directly on nalgebra, thiserror and roxmltree only, and on nothing of UI or
+//!   web (egui, eframe, wgpu, winit, web-sys, js-sys, wasm-bindgen), on any target.
 //! - `rbot_scene` does not depend on `rbot_core` (it draws; it does not know robots).
 //! - `rbot_lessons` does not depend on eframe or winit (lessons run in any egui host).
 
 use crate::util::cargo;
+
+/// The only direct (normal) dependencies `rbot_core` may have.
+const CORE_ALLOWED: &[&str] = &["nalgebra", "thiserror", "roxmltree"];
 
 const UI_AND_WEB: &[&str] = &[
     "egui",
@@ -49,9 +52,10 @@ pub fn run() -> Result<(), String> {
 
     let core_direct = tree("rbot_core", Some(1))?;
     for dep in core_direct.iter().skip(1) {
-        if !["nalgebra", "thiserror"].contains(&dep.as_str()) {
+        if !CORE_ALLOWED.contains(&dep.as_str()) {
             problems.push(format!(
-                "rbot_core depends directly on {dep} (only nalgebra and thiserror are allowed)"
+                "rbot_core depends directly on {dep} (only {} are allowed)",
+                CORE_ALLOWED.join(", ")
             ));
         }
     }

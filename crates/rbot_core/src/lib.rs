@@ -46,6 +46,9 @@
 //!   search with breadth-first, depth-first, Dijkstra, A*, weighted A*, greedy and bidirectional
 //!   policies (stepped event by event), occupancy grids, mazes, weighted graphs and the 2R arm's
 //!   discretised configuration space.
+//! - [`urdf`]: reading a serial robot from a URDF file — joint origins (xyz, fixed-axis roll–pitch–yaw)
+//!   to screw axes `[ω; −ω × q]` and the home pose, limits, primitive shapes — with a named error for
+//!   every element that cannot be part of a serial chain (bounded to 5 MB and 64 movable joints).
 
 pub mod angles;
 pub mod errata;
@@ -59,6 +62,7 @@ pub mod rotation;
 pub mod screw;
 pub mod se3;
 pub mod so3;
+pub mod urdf;
 pub mod velocity;
 
 /// The one absolute tolerance for "numerically zero" quantities of order one (lengths in metres,
