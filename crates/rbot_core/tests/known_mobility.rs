@@ -420,7 +420,11 @@ fn random_mechanisms_are_valid_small_and_seeded() {
         assert!((3..=8).contains(&m.bodies), "seed {seed}");
         let r = report(&m);
         assert!(r.loops <= 3, "seed {seed}");
-        assert_eq!(r.joints, r.bodies - 1 + r.loops, "J = N − 1 + c, seed {seed}");
+        assert_eq!(
+            r.joints,
+            r.bodies - 1 + r.loops,
+            "J = N − 1 + c, seed {seed}"
+        );
         if m.space == MotionSpace::Planar {
             planar += 1;
             assert!(

@@ -6,9 +6,11 @@ use crate::lessons::configuration_space::ConfigurationSpace;
 use crate::lessons::discrete_planning::DiscretePlanning;
 use crate::lessons::errata::ErrataLesson;
 use crate::lessons::euler_angles::EulerAngles;
+use crate::lessons::forward_kinematics::ForwardKinematics;
 use crate::lessons::graph_search::GraphSearch;
 use crate::lessons::homogeneous_transforms::HomogeneousTransforms;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
+use crate::lessons::mobility::Mobility;
 use crate::lessons::rigid_body_velocity::RigidBodyVelocity;
 use crate::lessons::rodrigues::Rodrigues;
 use crate::lessons::rotation_composition::RotationComposition;
@@ -18,6 +20,8 @@ use crate::lessons::screws_and_twists::ScrewsAndTwists;
 /// A fresh instance of every lesson, in index order (grouped by chapter in the app).
 pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
     vec![
+        // Chapter 2.
+        Box::<Mobility>::default(),
         // Chapter 3, in the order of the notes' homework: rotations, their coordinates, screws,
         // velocities, then transforms of points.
         Box::<RotationComposition>::default(),
@@ -26,7 +30,8 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         Box::<ScrewsAndTwists>::default(),
         Box::<RigidBodyVelocity>::default(),
         Box::<HomogeneousTransforms>::default(),
-        // Chapter 4.
+        // Chapter 4: forward kinematics, then velocities and singularities.
+        Box::<ForwardKinematics>::default(),
         Box::<ManipulabilityPlanar>::default(),
         // Chapter 6.
         Box::<ConfigurationSpace>::default(),
