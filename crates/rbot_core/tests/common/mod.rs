@@ -18,6 +18,7 @@
 
 pub mod planning;
 pub mod rigid;
+pub mod robots;
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rbot_core::kinematics::{planar_fk, planar_jacobian, planar_joint_positions};
