@@ -21,10 +21,26 @@
 //! rounding noise (`≈ 1e-16 · σ₁`) and far below any manipulability a student could see. Then `rank < m`,
 //! `w = 0` exactly, `κ = ∞` and the isotropy is `0` — never `NaN`. The raw singular values are kept so a
 //! lesson can show how small they really were.
+//!
+//! ## Spatial chains
+//! For a `6 × n` spatial Jacobian, [`spatial_report`] analyses the whole twist Jacobian and its
+//! linear and angular `3 × n` blocks separately (velocity and force ellipsoids as [`Ellipsoid3`]),
+//! [`ellipsoid_mesh`] turns an ellipsoid into triangles to draw, [`resolved_rate`] computes the joint
+//! rates for a desired tool twist (damped least squares), and [`ur5_singularities`] names singular
+//! configurations of the UR5 (all in [`spatial`], re-exported here). The formulas are in
+//! [`spatial`]'s documentation and in those items'.
 
 use nalgebra::{DMatrix, DVector, SVD, Vector2};
 
 use crate::kinematics::{planar_fk, planar_jacobian, planar_joint_positions, workspace_radii};
+use crate::robot::RobotError;
+
+pub mod spatial;
+pub use spatial::{
+    BlockManipulability, Ellipsoid3, JacobianFrame, MAX_MESH_RINGS, MAX_MESH_SEGMENTS,
+    MAX_MESH_SEMI_AXIS, ResolvedRate, SpatialManipulability, analyze_block, ellipsoid_mesh,
+    resolved_rate, spatial_report, ur5_singularities,
+};
 
 /// Relative tolerance for the numerical rank: `σᵢ ≤ RANK_RTOL · σ₁` counts as zero.
 pub const RANK_RTOL: f64 = 1e-12;
@@ -74,6 +90,10 @@ pub enum ManipulabilityError {
     /// The SVD did not converge within its iteration cap (not seen for finite input in practice).
     #[error("the singular value decomposition did not converge")]
     NoConvergence,
+    /// The robot configuration was rejected (wrong length or a non-finite joint value), so there is no
+    /// Jacobian to analyse.
+    #[error(transparent)]
+    Robot(#[from] RobotError),
 }
 
 /// An ellipsoid centred at the origin of task space: semi-axis `semi_axes[i]` along the unit column
