@@ -697,7 +697,7 @@ pub const REVOLUTE_TWIST: Erratum = Erratum {
 /// (4.1.7): the body screw axes.
 pub const BODY_SCREWS: Erratum = Erratum {
     location: "(4.1.7)",
-    notes_say: "B̂ᵢ = g⁻¹ ξ̂ᵢ gⁱ (an undefined right factor; read as M⁻¹[Sᵢ])",
+    notes_say: "[Bᵢ] = g⁻¹ [ξᵢ] g^i (an undefined right factor; read as M⁻¹[Sᵢ])",
     correct: "[Bᵢ] = M⁻¹ [Sᵢ] M, i.e. Bᵢ = Ad_(M⁻¹) Sᵢ with M = g_st(0)",
 };
 
@@ -726,13 +726,13 @@ pub const SPACE_JACOBIAN_COLUMNS: Erratum = Erratum {
 pub const BODY_JACOBIAN_COLUMNS: Erratum = Erratum {
     location: "(4.6.6b)",
     notes_say: "ξ*ᵢ = Ad of e^[ξ₁]θ₁ ⋯ e^[ξ(l−1)]θ(l−1) ξᵢ (the spatial product)",
-    correct: "Jᵇᵢ = Ad_(e^−[Bₙ]θₙ ⋯ e^−[B(i+1)]θ(i+1)) Bᵢ = Ad⁻¹ of (e^[Sᵢ]θᵢ ⋯ e^[Sₙ]θₙ M) applied to Sᵢ",
+    correct: "column i of J_b = Ad_(e^−[Bₙ]θₙ ⋯ e^−[B(i+1)]θ(i+1)) Bᵢ = Ad⁻¹ of (e^[Sᵢ]θᵢ ⋯ e^[Sₙ]θₙ M) applied to Sᵢ",
 };
 
 /// (4.6.10): joint rates from a desired twist.
 pub const JACOBIAN_INVERSE: Erratum = Erratum {
     location: "(4.6.10)",
-    notes_say: "θ̇ = (Jˢ)⁻¹ ηˢ",
+    notes_say: "dθ/dt = (J_s)⁻¹ η_s",
     correct: "only for a square, non-singular J; otherwise the pseudo-inverse J⁺ (least squares) or damped least squares",
 };
 
@@ -973,7 +973,7 @@ pub fn check_jacobian_inverse(j: &nalgebra::Matrix6xX<f64>, twist: &Vector6<f64>
         .map_or(f64::INFINITY, |pinv| (&d * (pinv * &eta) - &eta).norm());
     ErratumCheck {
         erratum: JACOBIAN_INVERSE,
-        what: "J θ̇ against the desired twist (∞ where the inverse does not exist)",
+        what: "J times the joint rates against the desired twist (∞ where the inverse does not exist)",
         notes_deviation: notes,
         corrected_deviation: corrected,
     }

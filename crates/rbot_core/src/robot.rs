@@ -375,6 +375,20 @@ impl Robot {
             },
         });
         let tool = se3::parts(&self.home).1;
+        // The base column from the base origin up to the first joint.
+        let first = self.joints[0].point;
+        if first.norm() > radius {
+            let inv = se3::inverse(&self.link_homes[0]);
+            visuals.push(Visual {
+                link: 0,
+                origin: Matrix4::identity(),
+                shape: Shape::Capsule {
+                    a: se3::transform_point(&inv, &Vector3::zeros()),
+                    b: se3::transform_point(&inv, &first),
+                    radius,
+                },
+            });
+        }
         for i in 0..n {
             let a = self.joints[i].point;
             let b = if i + 1 < n {
@@ -598,6 +612,13 @@ fn check_joint(i: usize, joint: &Joint, s: &Vector6<f64>) -> Result<(), RobotErr
                 return Err(bad(format!(
                     "a revolute joint has zero pitch (ω · v = 0), but ω · v = {}",
                     omega.dot(&v)
+                )));
+            }
+            let off_axis = (v + omega.cross(&joint.point)).norm();
+            if off_axis > AXIS_TOL * (1.0 + joint.point.norm()) {
+                return Err(bad(format!(
+                    "its point ({}, {}, {}) is not on its axis (v + ω × q = {off_axis:.3e} ≠ 0)",
+                    joint.point.x, joint.point.y, joint.point.z
                 )));
             }
         }

@@ -106,9 +106,12 @@ fn preset_ids_are_the_url_slugs() {
             "{} has no description",
             preset.id()
         );
-        assert_eq!(
-            robot.visuals().len(),
-            robot.dof() + 1,
+        // The skeleton: a base disc, a base column up to joint 1 when it is above the base, and one
+        // capsule per link.
+        let column = usize::from(robot.joints()[0].point.norm() > 0.03);
+        assert!(
+            robot.visuals().len() >= robot.dof() + 1
+                && robot.visuals().len() <= robot.dof() + 1 + column,
             "skeleton of {}",
             preset.id()
         );

@@ -9,10 +9,12 @@
 //! Conventions shown to students: angles in degrees in the UI (radians inside), twists as `[ω; v]`.
 
 pub mod exercise;
+pub mod files;
 pub mod format;
 pub mod layout;
 pub mod lessons;
 pub mod registry;
+pub mod robot_view;
 pub mod space;
 pub mod url_state;
 pub mod widgets;

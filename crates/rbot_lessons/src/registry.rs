@@ -6,6 +6,7 @@ use crate::lessons::configuration_space::ConfigurationSpace;
 use crate::lessons::discrete_planning::DiscretePlanning;
 use crate::lessons::errata::ErrataLesson;
 use crate::lessons::euler_angles::EulerAngles;
+use crate::lessons::forward_kinematics::ForwardKinematics;
 use crate::lessons::graph_search::GraphSearch;
 use crate::lessons::homogeneous_transforms::HomogeneousTransforms;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
@@ -29,7 +30,8 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         Box::<ScrewsAndTwists>::default(),
         Box::<RigidBodyVelocity>::default(),
         Box::<HomogeneousTransforms>::default(),
-        // Chapter 4.
+        // Chapter 4: forward kinematics, then velocities and singularities.
+        Box::<ForwardKinematics>::default(),
         Box::<ManipulabilityPlanar>::default(),
         // Chapter 6.
         Box::<ConfigurationSpace>::default(),

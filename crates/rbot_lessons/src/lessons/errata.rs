@@ -6,8 +6,10 @@
 //! URL parameter: `seed=` (whole number, 0 … 10⁹): the random instances checked.
 
 use egui::{RichText, Ui};
-use nalgebra::{Matrix4, Vector3, Vector6};
+use nalgebra::{DVector, Matrix4, Matrix6xX, Vector3, Vector6};
 use rbot_core::errata::{self, Erratum, ErratumCheck};
+use rbot_core::robot::presets::Preset;
+use rbot_core::robot::{JointKind, Robot};
 use rbot_core::{se3, so3};
 
 use crate::format;
@@ -46,24 +48,35 @@ struct Instance {
     /// A 3R arm (a non-square 2 × 3 Jacobian, where the notes' ellipsoid breaks down).
     lengths3: [f64; 3],
     joints3: [f64; 3],
+    /// A random 6-joint chain (unit axes through random points, one joint possibly prismatic), its
+    /// home pose and a configuration: the chapter-4 Jacobian checks.
+    arm: Option<(Matrix4<f64>, Matrix6xX<f64>)>,
+    arm_theta: DVector<f64>,
+    /// A configuration of the 7-DOF Torobo-like preset and link lengths for the notes' table.
+    torobo_theta: DVector<f64>,
+    torobo_lengths: [f64; 6],
+    z_angles: [f64; 7],
+    /// A 2R target inside the workspace annulus of `lengths`.
+    target: [f64; 2],
+    twist: Vector6<f64>,
 }
 
 impl Instance {
     fn draw(rng: &mut SplitMix64) -> Self {
-        let mut vec = |scale: f64| {
+        let vec = |rng: &mut SplitMix64, scale: f64| {
             Vector3::new(
                 rng.range(-scale, scale),
                 rng.range(-scale, scale),
                 rng.range(-scale, scale),
             )
         };
-        let q = vec(2.0);
-        let v = vec(1.0);
-        let p = vec(2.0);
-        let p2 = vec(2.0);
-        let lin = vec(1.0);
-        let ang = vec(1.5);
-        let offset = vec(1.0);
+        let q = vec(rng, 2.0);
+        let v = vec(rng, 1.0);
+        let p = vec(rng, 2.0);
+        let p2 = vec(rng, 2.0);
+        let lin = vec(rng, 1.0);
+        let ang = vec(rng, 1.5);
+        let offset = vec(rng, 1.0);
         let s = rng.unit_vector();
         let omega = rng.unit_vector();
         let axis0 = rng.unit_vector();
@@ -89,6 +102,44 @@ impl Instance {
             rng.range(0.3, 2.8),
             rng.range(0.3, 2.8),
         ];
+        let mut axes = Vec::with_capacity(6);
+        for k in 0..6 {
+            let kind = if k == 5 && rng.unit() < 0.3 {
+                JointKind::Prismatic
+            } else {
+                JointKind::Revolute
+            };
+            let point = Vector3::new(
+                rng.range(-0.5, 0.5),
+                rng.range(-0.5, 0.5),
+                rng.range(0.0, 1.0),
+            );
+            axes.push((kind, rng.unit_vector(), point));
+        }
+        let home = se3::from_parts(
+            &so3::exp(&(rng.unit_vector() * rng.range(0.0, 3.0))),
+            &Vector3::new(
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(0.0, 1.5),
+            ),
+        );
+        let arm = Robot::from_axes("random", &axes, home)
+            .ok()
+            .map(|r| (home, r.space_screws().clone()));
+        let arm_theta = DVector::from_iterator(6, (0..6).map(|_| rng.range(-3.0, 3.0)));
+        let torobo_theta = DVector::from_iterator(7, (0..7).map(|_| rng.range(-2.5, 2.5)));
+        let torobo_lengths = [0.0; 6].map(|_| rng.range(0.1, 0.5));
+        let z_angles = [0.0; 7].map(|_| rng.range(-1.0, 1.0));
+        // A target strictly inside the annulus |l1 − l2| < r < l1 + l2.
+        let (r_min, r_max) = ((lengths[0] - lengths[1]).abs(), lengths[0] + lengths[1]);
+        let r = rng.range(
+            r_min + 0.05 * (r_max - r_min),
+            r_max - 0.05 * (r_max - r_min),
+        );
+        let phi = rng.range(-3.0, 3.0);
+        let target = [r * phi.cos(), r * phi.sin()];
+        let twist = se3::stack(&vec(rng, 1.0), &vec(rng, 1.0));
         Self {
             q,
             s,
@@ -106,6 +157,13 @@ impl Instance {
             joints,
             lengths3,
             joints3,
+            arm,
+            arm_theta,
+            torobo_theta,
+            torobo_lengths,
+            z_angles,
+            target,
+            twist,
         }
     }
 }
@@ -151,6 +209,37 @@ fn check(erratum: &Erratum, i: &Instance) -> Option<ErratumCheck> {
         Some(errata::check_jacobian_2r(l1, l2, t1, t2, 1.0))
     } else if is(errata::ELLIPSOID) {
         errata::check_ellipsoid(&i.lengths3, &i.joints3, 64)
+    } else if is(errata::REVOLUTE_TWIST) {
+        errata::check_revolute_twist(&i.omega, &i.q, &i.p).ok()
+    } else if is(errata::BODY_SCREWS) {
+        let (m, s) = i.arm.as_ref()?;
+        Some(errata::check_body_screws(
+            &s.column(0).into_owned(),
+            m,
+            i.theta,
+        ))
+    } else if is(errata::TOROBO_TABLE) {
+        let torobo = Preset::ToroboLike.robot();
+        Some(errata::check_torobo_table(
+            &i.torobo_lengths,
+            torobo.space_screws(),
+            &i.torobo_theta,
+        ))
+    } else if is(errata::Z_ROTATION_SIGN) {
+        Some(errata::check_z_rotation_sign(&i.z_angles))
+    } else if is(errata::SPACE_JACOBIAN_COLUMNS) {
+        let (m, s) = i.arm.as_ref()?;
+        Some(errata::check_space_jacobian_columns(m, s, &i.arm_theta))
+    } else if is(errata::BODY_JACOBIAN_COLUMNS) {
+        let (m, s) = i.arm.as_ref()?;
+        Some(errata::check_body_jacobian_columns(m, s, &i.arm_theta))
+    } else if is(errata::JACOBIAN_INVERSE) {
+        // The 7-DOF preset: a 6 × 7 Jacobian has no inverse; the pseudo-inverse reaches the twist.
+        let torobo = Preset::ToroboLike.robot();
+        let j = rbot_core::kinematics::space_jacobian(torobo.space_screws(), &i.torobo_theta);
+        Some(errata::check_jacobian_inverse(&j, &i.twist))
+    } else if is(errata::IK_2R_BETA) {
+        Some(errata::check_ik_2r_beta(l1, l2, i.target[0], i.target[1]))
     } else {
         None
     }
@@ -162,10 +251,22 @@ fn all_errata() -> Vec<(&'static str, Erratum)> {
         .iter()
         .map(|e| ("Chapter 3 · Motion of rigid bodies", *e))
         .chain(
+            errata::CHAPTER_4
+                .iter()
+                .take(6)
+                .map(|e| ("Chapter 4 · §4.1–4.6 Forward kinematics and Jacobians", *e)),
+        )
+        .chain(
             errata::SECTION_4_5
                 .iter()
                 .map(|e| ("Chapter 4 · §4.5 Manipulability", *e)),
         )
+        .chain(errata::CHAPTER_4.iter().skip(6).map(|e| {
+            (
+                "Chapter 4 · §4.6–4.7 Jacobian inverse and inverse kinematics",
+                *e,
+            )
+        }))
         .collect()
 }
 
@@ -459,7 +560,8 @@ mod tests {
             );
         }
         let (ok, all) = lesson.summary_counts();
-        assert_eq!((ok, all), (15, 15));
+        let total = errata::CHAPTER_3.len() + errata::CHAPTER_4.len() + errata::SECTION_4_5.len();
+        assert_eq!((ok, all), (total, total));
     }
 
     #[test]

@@ -4,6 +4,7 @@ pub mod configuration_space;
 pub mod discrete_planning;
 pub mod errata;
 pub mod euler_angles;
+pub mod forward_kinematics;
 pub mod graph_search;
 pub mod homogeneous_transforms;
 pub mod manipulability_planar;
