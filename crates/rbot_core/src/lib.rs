@@ -36,6 +36,9 @@
 //!   frames and shapes to draw.
 //! - [`kinematics`]: forward kinematics (space and body product of exponentials, every link frame) and
 //!   space, body and geometric Jacobians; planar arms.
+//! - [`ik`]: inverse kinematics — the 2R arm in closed form, the Paden–Kahan subproblems 1–3 with
+//!   their construction, the elbow manipulator's closed form (up to 8 solutions, step by step), and
+//!   Newton–Raphson and damped least squares with every iterate, pseudo-inverse and restarts.
 //! - [`manipulability`]: singular values, Yoshikawa's measure, condition number, isotropy, velocity and
 //!   force ellipsoids.
 //! - [`mobility`]: the Grübler–Kutzbach mobility criterion `M = d(N − 1 − J) + Σfᵢ` on body–joint
@@ -52,6 +55,7 @@
 
 pub mod angles;
 pub mod errata;
+pub mod ik;
 pub mod kinematics;
 pub mod manipulability;
 pub mod mobility;

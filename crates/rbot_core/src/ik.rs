@@ -1,0 +1,948 @@
+//! Inverse kinematics: find joint values `θ` with `T(θ) = T_d` for a desired tool pose `T_d`.
+//!
+//! Three families of solvers, from the most special to the most general:
+//!
+//! - **The 2R planar arm in closed form** ([`planar_2r`]): the law of cosines gives the elbow,
+//!   `θ₂ = ±acos((r² − l₁² − l₂²)/(2 l₁ l₂))`, then `θ₁ = atan2(y, x) − atan2(l₂ sin θ₂, l₁ + l₂ cos θ₂)`.
+//!   The course notes' geometric form with the angles `α` and `β` of the triangle is
+//!   [`planar_2r_beta`]; the notes print `β` with the wrong denominator, see erratum (4.7.4) in
+//!   [`crate::errata`].
+//! - **The Paden–Kahan subproblems** ([`subproblem1`], [`subproblem2`], [`subproblem3`]): rotations of a
+//!   point about one or two axes, solved geometrically. Each returns its solutions together with the
+//!   construction (projections, circles, intersection points) so that a lesson can draw it.
+//!   `elbow` chains them into the closed-form solution of the elbow manipulator (up to eight
+//!   solutions), recording which subproblem fixed which joints.
+//! - **Numerical solvers** for any chain: Newton–Raphson in the form of Modern Robotics §6.2
+//!   (`newton_raphson`: `θ ← θ + J⁺ V` with the error twist `V` in the body or the space frame) and
+//!   damped least squares with joint limits (`damped_least_squares`:
+//!   `Δθ = Jᵀ(J Jᵀ + λ² I)⁻¹ V`). Both return every iterate (`IkIterate`) so that a lesson can step
+//!   through the iteration. `solve_with_restarts` retries from seeded random configurations.
+//!   `pseudo_inverse` is the SVD pseudo-inverse they use; it never produces `NaN` on a
+//!   rank-deficient matrix.
+//!
+//! Nothing here panics or loops without bound: bad input is an [`IkError`], a target with no
+//! solution is an explicit value ([`Planar2rIk::Unreachable`], [`Solutions::NoSolution`], an
+//! `ElbowIk` with no solutions and its `ElbowFailure`s, a run with `converged = false`), and every
+//! iteration count is capped ([`MAX_IK_ITERATIONS`], [`MAX_RESTARTS`]).
+//!
+//! Angles are radians; closed-form solutions are wrapped to `(−π, π]`. Joint numbers in messages and
+//! in `ElbowStep::joints` are 1-based, as in the notes.
+
+use nalgebra::Vector3;
+
+use crate::NEAR_ZERO;
+use crate::angles::wrap_to_pi;
+use crate::robot::RobotError;
+
+/// Relative tolerance of the 2R workspace boundary: a target with `|r − (l₁ + l₂)|` or
+/// `|r − |l₁ − l₂||` at most `REACH_TOL · (l₁ + l₂)` is on the boundary (one solution).
+pub const REACH_TOL: f64 = 1e-9;
+
+/// Tolerance of the subproblems on lengths, relative to the scale `s = max(1, ‖u‖, ‖v‖)` of the
+/// input (`u = p − r`, `v = q − r`): heights along an axis or radii that differ by at most
+/// `GEOMETRY_TOL · s` count as equal, and a point within `GEOMETRY_TOL · s` of an axis is on it.
+pub const GEOMETRY_TOL: f64 = 1e-9;
+
+/// Dimensionless tolerance for tangency: in subproblem 2, `γ² ‖ω₁ × ω₂‖²` within `TANGENT_TOL · s²`
+/// of zero; in subproblem 3, `cos φ` within `TANGENT_TOL` of `±1`. Such cases have one solution
+/// (the two coincide); slightly beyond, the value is clamped rather than reported unreachable.
+pub const TANGENT_TOL: f64 = 1e-10;
+
+/// How far a target may be from SE(3) ([`crate::se3::distance`]) and still be accepted; it is then projected
+/// onto SE(3) ([`crate::se3::project`]) before solving, so that targets typed with rounded entries such as
+/// `0.866` work.
+pub const TARGET_TOL: f64 = 1e-3;
+
+/// The most iterations a numerical solver may be asked for.
+pub const MAX_IK_ITERATIONS: usize = 10_000;
+
+/// The most random restarts `solve_with_restarts` may be asked for.
+pub const MAX_RESTARTS: usize = 10_000;
+
+/// Why an inverse-kinematics problem could not be posed (as opposed to having no solution, which is
+/// a value).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum IkError {
+    /// An input contains `NaN` or an infinity.
+    #[error("{what} contains a number that is not finite")]
+    NonFinite {
+        /// Which input, in words.
+        what: &'static str,
+    },
+    /// An axis direction of (nearly) zero length.
+    #[error("{what} has no direction: its length is {length}")]
+    ZeroAxis {
+        /// Which axis, in words.
+        what: &'static str,
+        /// Its length.
+        length: f64,
+    },
+    /// Subproblem 2 was given parallel axes (they do not meet at a single point).
+    #[error(
+        "the two axes of subproblem 2 are parallel (‖ω₁ × ω₂‖ = {cross}); it needs axes that meet at one point"
+    )]
+    ParallelAxes {
+        /// `‖ω₁ × ω₂‖` of the unit axes.
+        cross: f64,
+    },
+    /// Subproblem 3 was given a distance that is negative or not finite.
+    #[error("the distance δ = {0} must be a finite number ≥ 0")]
+    BadDistance(f64),
+    /// The target (or a home pose) is too far from SE(3).
+    #[error("{what} is not a rigid transform: {why}")]
+    NotTransform {
+        /// "the target" or "the home pose M".
+        what: &'static str,
+        /// Why, in words.
+        why: String,
+    },
+    /// The robot is not an elbow manipulator; says which property fails.
+    #[error("not an elbow manipulator: {0}")]
+    NotElbow(String),
+    /// A bad configuration or robot (wrong length, non-finite joint value).
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+    /// Mismatched sizes (a screw list and a joint vector of different lengths, a matrix too large).
+    #[error("{0}")]
+    Dimension(String),
+    /// A solver option outside its range.
+    #[error("{0}")]
+    BadOption(String),
+    /// The SVD did not converge within its iteration cap.
+    #[error("the singular value decomposition did not converge")]
+    SvdFailed,
+}
+
+fn check_finite<'a>(
+    what: &'static str,
+    mut values: impl Iterator<Item = &'a f64>,
+) -> Result<(), IkError> {
+    if values.all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(IkError::NonFinite { what })
+    }
+}
+
+fn unit_axis(omega: &Vector3<f64>, what: &'static str) -> Result<Vector3<f64>, IkError> {
+    check_finite(what, omega.iter())?;
+    let length = omega.norm();
+    if length <= NEAR_ZERO {
+        return Err(IkError::ZeroAxis { what, length });
+    }
+    // Divide by the largest component first, so that a huge axis vector does not overflow.
+    let w = omega / omega.amax();
+    Ok(w / w.norm())
+}
+
+// ---------------------------------------------------------------------------------------------
+// The 2R planar arm
+// ---------------------------------------------------------------------------------------------
+
+/// The solutions of the 2R arm's inverse kinematics ([`planar_2r`], [`planar_2r_beta`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Planar2rIk {
+    /// No configuration reaches the target: it lies outside the annulus `|l₁ − l₂| ≤ r ≤ l₁ + l₂`
+    /// (beyond [`REACH_TOL`]). Bad input is reported here too: a link length that is not a positive
+    /// finite number, or a coordinate that is not finite.
+    Unreachable,
+    /// `[θ₁, θ₂]` pairs (radians, in `(−π, π]`): one on the workspace boundary (`θ₂ = 0` at
+    /// `r = l₁ + l₂`, `θ₂ = π` at `r = |l₁ − l₂| > 0`), two inside it. With two, the first has
+    /// `θ₂ > 0` (the elbow bent counter-clockwise, the notes' `θ₂ = π − α`) and the second `θ₂ < 0`
+    /// (bent clockwise, the notes' `π + α`, the "flipped" solution).
+    Solutions(Vec<[f64; 2]>),
+    /// The target is the base itself and `l₁ = l₂`: `θ₂ = π` folds the arm onto the base and every
+    /// `θ₁` works.
+    Infinite,
+}
+
+impl Planar2rIk {
+    /// The finite solutions (none for [`Planar2rIk::Unreachable`] and [`Planar2rIk::Infinite`]).
+    pub fn solutions(&self) -> &[[f64; 2]] {
+        match self {
+            Self::Solutions(s) => s,
+            Self::Unreachable | Self::Infinite => &[],
+        }
+    }
+}
+
+fn planar_input_ok(l1: f64, l2: f64, x: f64, y: f64) -> bool {
+    l1.is_finite() && l2.is_finite() && l1 > 0.0 && l2 > 0.0 && x.is_finite() && y.is_finite()
+}
+
+/// The 2R problem divided by a power of two near `max(l₁, l₂)` (exact, and the angles do not
+/// change), so that squares neither overflow nor underflow; `None` for bad input.
+fn planar_scaled(l1: f64, l2: f64, x: f64, y: f64) -> Option<(f64, [f64; 4])> {
+    if !planar_input_ok(l1, l2, x, y) {
+        return None;
+    }
+    let s = power_of_two_scale(l1.max(l2));
+    Some((s, [l1 / s, l2 / s, x / s, y / s]))
+}
+
+/// Where a 2R target lies: `None` for bad input or outside the annulus, else whether it is the
+/// folded base point, on the outer or inner boundary, or inside.
+enum Annulus {
+    Base,
+    Outer,
+    Inner,
+    Inside,
+}
+
+fn annulus(l1: f64, l2: f64, r: f64) -> Option<Annulus> {
+    let tol = REACH_TOL * (l1 + l2);
+    let (outer, inner) = (l1 + l2, (l1 - l2).abs());
+    if r <= tol && inner <= tol {
+        Some(Annulus::Base)
+    } else if r > outer + tol || r < inner - tol {
+        None
+    } else if (r - outer).abs() <= tol {
+        Some(Annulus::Outer)
+    } else if (r - inner).abs() <= tol {
+        Some(Annulus::Inner)
+    } else {
+        Some(Annulus::Inside)
+    }
+}
+
+/// The folded configuration on the inner boundary: `θ₂ = π`, and link 1 points at the target when
+/// `l₁ > l₂`, away from it when `l₁ < l₂`.
+fn folded(l1: f64, l2: f64, x: f64, y: f64) -> [f64; 2] {
+    let toward = y.atan2(x);
+    let theta1 = if l1 >= l2 {
+        toward
+    } else {
+        toward + std::f64::consts::PI
+    };
+    [wrap_to_pi(theta1), std::f64::consts::PI]
+}
+
+/// Closed-form inverse kinematics of the 2R planar arm with link lengths `l₁, l₂` (tip
+/// `x = l₁ cos θ₁ + l₂ cos(θ₁ + θ₂)`, `y = l₁ sin θ₁ + l₂ sin(θ₁ + θ₂)`):
+///
+/// ```text
+/// θ₂ = ±acos((r² − l₁² − l₂²)/(2 l₁ l₂)),   r² = x² + y²,
+/// θ₁ = atan2(y, x) − atan2(l₂ sin θ₂, l₁ + l₂ cos θ₂).
+/// ```
+///
+/// The second `atan2` is the angle between link 1 and the line to the target, well defined for
+/// every reachable target (no division by `r`). See [`Planar2rIk`] for the number and order of
+/// solutions, the boundary tolerance and bad input.
+///
+/// ```
+/// use rbot_core::ik::{planar_2r, Planar2rIk};
+/// use std::f64::consts::FRAC_PI_2;
+/// // l₁ = l₂ = 1 and the target (1, 1): elbow at (1, 0) with θ = (0, π/2), or at (0, 1) with (π/2, −π/2).
+/// let Planar2rIk::Solutions(s) = planar_2r(1.0, 1.0, 1.0, 1.0) else { panic!() };
+/// assert!((s[0][0]).abs() < 1e-12 && (s[0][1] - FRAC_PI_2).abs() < 1e-12);
+/// assert!((s[1][0] - FRAC_PI_2).abs() < 1e-12 && (s[1][1] + FRAC_PI_2).abs() < 1e-12);
+/// assert_eq!(planar_2r(1.0, 1.0, 3.0, 0.0), Planar2rIk::Unreachable);
+/// assert_eq!(planar_2r(1.0, 1.0, 0.0, 0.0), Planar2rIk::Infinite);
+/// ```
+pub fn planar_2r(l1: f64, l2: f64, x: f64, y: f64) -> Planar2rIk {
+    let Some((_, [l1, l2, x, y])) = planar_scaled(l1, l2, x, y) else {
+        return Planar2rIk::Unreachable;
+    };
+    let r = x.hypot(y);
+    let Some(place) = annulus(l1, l2, r) else {
+        return Planar2rIk::Unreachable;
+    };
+    match place {
+        Annulus::Base => Planar2rIk::Infinite,
+        Annulus::Outer => Planar2rIk::Solutions(vec![[wrap_to_pi(y.atan2(x)), 0.0]]),
+        Annulus::Inner => Planar2rIk::Solutions(vec![folded(l1, l2, x, y)]),
+        Annulus::Inside => {
+            let c2 = ((r * r - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
+            let t2 = c2.acos();
+            let solve = |theta2: f64| {
+                let theta1 = y.atan2(x) - (l2 * theta2.sin()).atan2(l1 + l2 * theta2.cos());
+                [wrap_to_pi(theta1), theta2]
+            };
+            Planar2rIk::Solutions(vec![solve(t2), solve(-t2)])
+        }
+    }
+}
+
+/// The triangle base–elbow–tip of a reachable 2R target, in the course notes' notation
+/// ((4.7.3)–(4.7.4), with (4.7.4) corrected).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Planar2rTriangle {
+    /// `r = √(x² + y²)`, the distance from the base to the target (4.7.3a).
+    pub r: f64,
+    /// `atan2(y, x)`, the direction of the target.
+    pub direction: f64,
+    /// `α = acos((l₁² + l₂² − r²)/(2 l₁ l₂))`, the interior angle at the elbow (4.7.3c); `θ₂ = π ± α`.
+    pub alpha: f64,
+    /// `β = acos((r² + l₁² − l₂²)/(2 l₁ r))`, the interior angle at the base between link 1 and the
+    /// line to the target (the law of cosines; the notes' (4.7.4) prints `2 l₁ l₂` in the denominator,
+    /// which is right only when `r = l₂`); `θ₁ = atan2(y, x) ∓ β`.
+    pub beta: f64,
+}
+
+/// The triangle of a 2R target ([`Planar2rTriangle`]), or `None` when the target is unreachable,
+/// the input bad, or the target is the base (`r = 0`, where `β` is undefined). Cosines are clamped to
+/// `[−1, 1]` within the boundary tolerance [`REACH_TOL`].
+pub fn planar_2r_triangle(l1: f64, l2: f64, x: f64, y: f64) -> Option<Planar2rTriangle> {
+    let (s, [l1, l2, x, y]) = planar_scaled(l1, l2, x, y)?;
+    let r = x.hypot(y);
+    if r == 0.0 || matches!(annulus(l1, l2, r)?, Annulus::Base) {
+        return None;
+    }
+    let alpha = ((l1 * l1 + l2 * l2 - r * r) / (2.0 * l1 * l2))
+        .clamp(-1.0, 1.0)
+        .acos();
+    let beta = ((r * r + l1 * l1 - l2 * l2) / (2.0 * l1 * r))
+        .clamp(-1.0, 1.0)
+        .acos();
+    Some(Planar2rTriangle {
+        r: r * s,
+        direction: y.atan2(x),
+        alpha,
+        beta,
+    })
+}
+
+/// The 2R inverse kinematics in the course notes' geometric form, with the corrected `β` (erratum
+/// (4.7.4): the denominator is `2 l₁ r`, not `2 l₁ l₂`):
+///
+/// ```text
+/// θ₂ = π − α,  θ₁ = atan2(y, x) − β        and        θ₂ = π + α,  θ₁ = atan2(y, x) + β,
+/// α = acos((l₁² + l₂² − r²)/(2 l₁ l₂)),  β = acos((r² + l₁² − l₂²)/(2 l₁ r)),
+/// ```
+///
+/// the signs of `α` and `β` going together. Returns the same solutions, in the same order and
+/// wrapped the same way, as [`planar_2r`] (to rounding), so that a lesson can compare the two forms
+/// and the notes' printed `β` against them.
+///
+/// ```
+/// use rbot_core::ik::{planar_2r, planar_2r_beta};
+/// let (a, b) = (planar_2r(0.7, 0.4, 0.5, 0.6), planar_2r_beta(0.7, 0.4, 0.5, 0.6));
+/// for (s, t) in a.solutions().iter().zip(b.solutions()) {
+///     assert!((s[0] - t[0]).abs() < 1e-12 && (s[1] - t[1]).abs() < 1e-12);
+/// }
+/// ```
+pub fn planar_2r_beta(l1: f64, l2: f64, x: f64, y: f64) -> Planar2rIk {
+    let Some((_, [l1, l2, x, y])) = planar_scaled(l1, l2, x, y) else {
+        return Planar2rIk::Unreachable;
+    };
+    let r = x.hypot(y);
+    match annulus(l1, l2, r) {
+        None => Planar2rIk::Unreachable,
+        Some(Annulus::Base) => Planar2rIk::Infinite,
+        Some(Annulus::Inner) => Planar2rIk::Solutions(vec![folded(l1, l2, x, y)]),
+        Some(Annulus::Outer) => Planar2rIk::Solutions(vec![[wrap_to_pi(y.atan2(x)), 0.0]]),
+        Some(Annulus::Inside) => {
+            let Some(tri) = planar_2r_triangle(l1, l2, x, y) else {
+                return Planar2rIk::Unreachable;
+            };
+            let pi = std::f64::consts::PI;
+            Planar2rIk::Solutions(vec![
+                [wrap_to_pi(tri.direction - tri.beta), pi - tri.alpha],
+                [
+                    wrap_to_pi(tri.direction + tri.beta),
+                    wrap_to_pi(pi + tri.alpha),
+                ],
+            ])
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Paden–Kahan subproblems
+// ---------------------------------------------------------------------------------------------
+
+/// The solutions of a subproblem: none (with the reason), finitely many, or a continuum.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Solutions<T> {
+    /// No rotation satisfies the equation, and why.
+    NoSolution(Infeasible),
+    /// One or two solutions.
+    Finite(Vec<T>),
+    /// Infinitely many; the value is one of them, with every free angle set to 0.
+    Infinite(T),
+}
+
+impl<T: Clone> Solutions<T> {
+    /// The solutions to use: the finite ones, the representative of a continuum, or none.
+    pub fn values(&self) -> Vec<T> {
+        match self {
+            Self::NoSolution(_) => Vec::new(),
+            Self::Finite(v) => v.clone(),
+            Self::Infinite(t) => vec![t.clone()],
+        }
+    }
+
+    /// The number of solutions, `None` for infinitely many.
+    pub fn count(&self) -> Option<usize> {
+        match self {
+            Self::NoSolution(_) => Some(0),
+            Self::Finite(v) => Some(v.len()),
+            Self::Infinite(_) => None,
+        }
+    }
+
+    /// The reason when there is no solution.
+    pub fn infeasible(&self) -> Option<Infeasible> {
+        match self {
+            Self::NoSolution(why) => Some(*why),
+            Self::Finite(_) | Self::Infinite(_) => None,
+        }
+    }
+}
+
+/// Why a subproblem has no solution (each follows from rotations preserving distances).
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum Infeasible {
+    /// Subproblem 1: `ωᵀu ≠ ωᵀv` — a rotation about the axis keeps a point's height along it.
+    #[error(
+        "p and q are at different heights along the axis ({p} and {q}); a rotation about the axis keeps the height"
+    )]
+    HeightsDiffer {
+        /// `ωᵀ(p − r)`.
+        p: f64,
+        /// `ωᵀ(q − r)`.
+        q: f64,
+    },
+    /// Subproblem 1: `‖u′‖ ≠ ‖v′‖` — a rotation about the axis keeps a point's distance from it.
+    #[error(
+        "p and q are at different distances from the axis ({p} and {q}); a rotation about the axis keeps that distance"
+    )]
+    RadiiDiffer {
+        /// `‖u′‖`, the distance of `p` from the axis.
+        p: f64,
+        /// `‖v′‖`, the distance of `q` from the axis.
+        q: f64,
+    },
+    /// Subproblem 2: `‖u‖ ≠ ‖v‖` — rotations about axes through `r` keep the distance from `r`.
+    #[error(
+        "p and q are at different distances from the axes' common point ({p} and {q}); rotations about the axes keep that distance"
+    )]
+    DistancesDiffer {
+        /// `‖p − r‖`.
+        p: f64,
+        /// `‖q − r‖`.
+        q: f64,
+    },
+    /// Subproblem 2: the circle of `p` about axis 2 and the circle of `q` about axis 1 do not meet
+    /// (`γ² < 0`).
+    #[error(
+        "the circle of p about the second axis and the circle of q about the first do not meet (γ² = {gamma_squared})"
+    )]
+    CirclesApart {
+        /// `γ²`, negative.
+        gamma_squared: f64,
+    },
+    /// Subproblem 3: no rotation brings `p` to distance `δ` from `q`.
+    #[error(
+        "no rotation puts p at distance δ = {delta} from q: the distances reachable are [{min}, {max}]"
+    )]
+    DistanceOutOfRange {
+        /// The distance asked for.
+        delta: f64,
+        /// The smallest distance reachable, `√((‖u′‖ − ‖v′‖)² + (ωᵀ(p − q))²)`.
+        min: f64,
+        /// The largest, `√((‖u′‖ + ‖v′‖)² + (ωᵀ(p − q))²)`.
+        max: f64,
+    },
+}
+
+/// A circle in space: where a point travels when it turns about an axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Circle {
+    /// Centre, on the axis: `r + (ωᵀ(x − r)) ω` for the point `x`.
+    pub centre: Vector3<f64>,
+    /// Unit normal of its plane: the axis direction `ω`.
+    pub normal: Vector3<f64>,
+    /// Radius: the distance `‖x′‖` of the point from the axis.
+    pub radius: f64,
+}
+
+/// A power of two `s ≥ m` (for `m > 0`; 1 for `m = 0`), at most `2¹⁰²³`: dividing by it is exact, so
+/// the subproblems can work on offsets scaled to magnitude about 1 (no overflow of squares for
+/// coordinates near `10³⁰⁰`, no underflow for tiny ones) and scale back exactly.
+fn power_of_two_scale(m: f64) -> f64 {
+    if m.is_nan() || m <= 0.0 {
+        return 1.0;
+    }
+    let biased = (m.to_bits() >> 52) & 0x7ff;
+    f64::from_bits((biased + 1).min(2046) << 52)
+}
+
+/// The scale of a subproblem: a power of two at least the largest magnitude of its offsets and
+/// distances.
+fn scale_of(offsets: &[&Vector3<f64>], distances: &[f64]) -> Result<f64, IkError> {
+    let m = offsets
+        .iter()
+        .map(|o| o.amax())
+        .chain(distances.iter().copied())
+        .fold(0.0, f64::max);
+    if m.is_finite() {
+        Ok(power_of_two_scale(m))
+    } else {
+        Err(IkError::NonFinite {
+            what: "the offsets from the axis point (they overflow)",
+        })
+    }
+}
+
+/// A scaled offset `x̂ = (x − r)/s` seen from the axis `ω`: its height `ωᵀx̂` and its projection
+/// `x̂′ = x̂ − ω ωᵀx̂` onto the plane normal to `ω`.
+fn height_and_projection(omega: &Vector3<f64>, x: &Vector3<f64>) -> (f64, Vector3<f64>) {
+    let height = omega.dot(x);
+    (height, x - omega * height)
+}
+
+/// The circle of a point about the axis `(ω, r)` from its scaled height and projection.
+fn circle_of(
+    omega: &Vector3<f64>,
+    r: &Vector3<f64>,
+    height: f64,
+    proj: &Vector3<f64>,
+    s: f64,
+) -> Circle {
+    Circle {
+        centre: r + omega * (height * s),
+        normal: *omega,
+        radius: proj.norm() * s,
+    }
+}
+
+/// Paden–Kahan subproblem 1 and its construction (see [`subproblem1`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Subproblem1 {
+    /// The unit axis direction `ω`.
+    pub omega: Vector3<f64>,
+    /// The point `r` on the axis.
+    pub point: Vector3<f64>,
+    /// The point `p` to rotate.
+    pub p: Vector3<f64>,
+    /// The point `q` to reach.
+    pub q: Vector3<f64>,
+    /// `u = p − r`.
+    pub u: Vector3<f64>,
+    /// `v = q − r`.
+    pub v: Vector3<f64>,
+    /// `u′ = u − ω ωᵀu`, the projection of `u` onto the plane through `r` normal to `ω` (draw it
+    /// from `r`).
+    pub u_proj: Vector3<f64>,
+    /// `v′ = v − ω ωᵀv`.
+    pub v_proj: Vector3<f64>,
+    /// The circle `p` travels on.
+    pub circle_p: Circle,
+    /// The circle of `q` about the same axis: a solution exists when it is `circle_p`.
+    pub circle_q: Circle,
+    /// `θ = atan2(ωᵀ(u′ × v′), u′ᵀv′)` (one), any `θ` when `p` is on the axis and `q = p`, or none.
+    pub solutions: Solutions<f64>,
+}
+
+/// Paden–Kahan subproblem 1: the angle `θ` with `e^{[ξ]θ} p = q` for the zero-pitch screw about the
+/// axis through `r` with direction `ω` (normalised here), i.e. `r + e^{[ω]θ}(p − r) = q`.
+///
+/// With `u = p − r`, `v = q − r` and their projections `u′ = u − ω ωᵀu`, `v′ = v − ω ωᵀv` onto the
+/// plane normal to the axis, a solution needs `ωᵀu = ωᵀv` (same height) and `‖u′‖ = ‖v′‖` (same
+/// circle), each within [`GEOMETRY_TOL`]; then
+///
+/// ```text
+/// θ = atan2(ωᵀ(u′ × v′), u′ᵀv′),
+/// ```
+///
+/// unique in `(−π, π]`, unless `u′ = 0` (`p` on the axis, so `q = p`), where every `θ` works.
+///
+/// # Errors
+/// [`IkError::NonFinite`] or [`IkError::ZeroAxis`] for bad input.
+///
+/// ```
+/// use nalgebra::Vector3;
+/// use rbot_core::ik::{subproblem1, Solutions};
+/// // A quarter turn about z through (1, 0, 0) takes (2, 0, 5) to (1, 1, 5).
+/// let s = subproblem1(&Vector3::z(), &Vector3::x(), &Vector3::new(2.0, 0.0, 5.0), &Vector3::new(1.0, 1.0, 5.0)).unwrap();
+/// let Solutions::Finite(t) = s.solutions else { panic!() };
+/// assert!((t[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+/// ```
+pub fn subproblem1(
+    omega: &Vector3<f64>,
+    r: &Vector3<f64>,
+    p: &Vector3<f64>,
+    q: &Vector3<f64>,
+) -> Result<Subproblem1, IkError> {
+    sp1(omega, r, p, q, true)
+}
+
+fn sp1(
+    omega: &Vector3<f64>,
+    r: &Vector3<f64>,
+    p: &Vector3<f64>,
+    q: &Vector3<f64>,
+    check: bool,
+) -> Result<Subproblem1, IkError> {
+    let omega = unit_axis(omega, "the axis ω")?;
+    check_finite("the axis point r", r.iter())?;
+    check_finite("the point p", p.iter())?;
+    check_finite("the point q", q.iter())?;
+    let (u, v) = (p - r, q - r);
+    let s = scale_of(&[&u, &v], &[])?;
+    let (us, vs) = (u / s, v / s);
+    let (hu, up) = height_and_projection(&omega, &us);
+    let (hv, vp) = height_and_projection(&omega, &vs);
+    let (a, b) = (up.norm(), vp.norm());
+    let tol = GEOMETRY_TOL * (1.0 / s).max(us.norm()).max(vs.norm());
+    let solutions = if check && (hu - hv).abs() > tol {
+        Solutions::NoSolution(Infeasible::HeightsDiffer {
+            p: hu * s,
+            q: hv * s,
+        })
+    } else if check && (a - b).abs() > tol {
+        Solutions::NoSolution(Infeasible::RadiiDiffer { p: a * s, q: b * s })
+    } else if a <= tol || b <= tol {
+        Solutions::Infinite(0.0)
+    } else {
+        let theta = omega.dot(&up.cross(&vp)).atan2(up.dot(&vp));
+        Solutions::Finite(vec![wrap_to_pi(theta)])
+    };
+    Ok(Subproblem1 {
+        omega,
+        point: *r,
+        p: *p,
+        q: *q,
+        u,
+        v,
+        u_proj: up * s,
+        v_proj: vp * s,
+        circle_p: circle_of(&omega, r, hu, &up, s),
+        circle_q: circle_of(&omega, r, hv, &vp, s),
+        solutions,
+    })
+}
+
+/// Paden–Kahan subproblem 2 and its construction (see [`subproblem2`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Subproblem2 {
+    /// The unit direction `ω₁` of the first (outer) axis.
+    pub omega1: Vector3<f64>,
+    /// The unit direction `ω₂` of the second (inner) axis.
+    pub omega2: Vector3<f64>,
+    /// The common point `r` of the two axes.
+    pub point: Vector3<f64>,
+    /// The point `p` to rotate.
+    pub p: Vector3<f64>,
+    /// The point `q` to reach.
+    pub q: Vector3<f64>,
+    /// `u = p − r`.
+    pub u: Vector3<f64>,
+    /// `v = q − r`.
+    pub v: Vector3<f64>,
+    /// `α = ((ω₁ᵀω₂) ω₂ᵀu − ω₁ᵀv)/((ω₁ᵀω₂)² − 1)`, the `ω₁` component of `z`.
+    pub alpha: f64,
+    /// `β = ((ω₁ᵀω₂) ω₁ᵀv − ω₂ᵀu)/((ω₁ᵀω₂)² − 1)`, the `ω₂` component of `z`.
+    pub beta: f64,
+    /// `γ² = (‖u‖² − α² − β² − 2αβ ω₁ᵀω₂)/‖ω₁ × ω₂‖²`; negative when the circles do not meet.
+    pub gamma_squared: f64,
+    /// The circle `p` travels on about axis 2.
+    pub circle_p: Circle,
+    /// The circle of `q` about axis 1: the intermediate point must lie on both circles.
+    pub circle_q: Circle,
+    /// The intermediate points `c = r + z`, `z = αω₁ + βω₂ ± γ(ω₁ × ω₂)` where the circles meet (one
+    /// per solution, in the order of `solutions`; none when there is no solution).
+    pub intersections: Vec<Vector3<f64>>,
+    /// For each intersection `c`: subproblem 1 about axis 2 taking `p` to `c` (gives `θ₂`), then about
+    /// axis 1 taking `c` to `q` (gives `θ₁`). Their own feasibility tests are skipped: `c` is on both
+    /// circles by construction.
+    pub steps: Vec<[Subproblem1; 2]>,
+    /// `[θ₁, θ₂]` pairs: two when the circles cross, one when they touch, none when they are apart;
+    /// infinitely many when `p` is on axis 2 (`θ₂` free) or `q` on axis 1 (`θ₁` free).
+    pub solutions: Solutions<[f64; 2]>,
+}
+
+/// Paden–Kahan subproblem 2 (Murray, Li & Sastry §3.2): angles `θ₁, θ₂` with
+/// `e^{[ξ₁]θ₁} e^{[ξ₂]θ₂} p = q` for two zero-pitch screws whose axes `ω₁, ω₂` (normalised here) meet
+/// at `r`.
+///
+/// Rotations about axes through `r` keep `‖p − r‖`, so `‖u‖ = ‖v‖` is needed (`u = p − r`,
+/// `v = q − r`). The intermediate point `c = r + z` with `z = e^{[ω₂]θ₂} u = e^{−[ω₁]θ₁} v` lies on the
+/// circle of `p` about axis 2 and on the circle of `q` about axis 1:
+///
+/// ```text
+/// z = α ω₁ + β ω₂ + γ (ω₁ × ω₂),
+/// α = ((ω₁ᵀω₂) ω₂ᵀu − ω₁ᵀv) / ((ω₁ᵀω₂)² − 1),
+/// β = ((ω₁ᵀω₂) ω₁ᵀv − ω₂ᵀu) / ((ω₁ᵀω₂)² − 1),
+/// γ² = (‖u‖² − α² − β² − 2αβ ω₁ᵀω₂) / ‖ω₁ × ω₂‖²,
+/// ```
+///
+/// then subproblem 1 gives `θ₂` (`u → z` about `ω₂`) and `θ₁` (`z → v` about `ω₁`). Two solutions
+/// for `γ² > 0`, one for `γ² = 0` (within [`TANGENT_TOL`]), none for `γ² < 0`.
+///
+/// # Errors
+/// [`IkError::ParallelAxes`] when `‖ω₁ × ω₂‖ ≤` [`NEAR_ZERO`], and [`IkError::NonFinite`] /
+/// [`IkError::ZeroAxis`] for bad input.
+///
+/// ```
+/// use nalgebra::Vector3;
+/// use rbot_core::{ik::subproblem2, so3};
+/// // Axes z and x through the origin; take ŷ to (x̂ + ẑ)/√2: γ² = 1/2, two solutions.
+/// let q = Vector3::new(1.0, 0.0, 1.0) / 2f64.sqrt();
+/// let s = subproblem2(&Vector3::z(), &Vector3::x(), &Vector3::zeros(), &Vector3::y(), &q).unwrap();
+/// assert_eq!(s.solutions.count(), Some(2));
+/// for [t1, t2] in s.solutions.values() {
+///     let reached = so3::exp(&(Vector3::z() * t1)) * so3::exp(&(Vector3::x() * t2)) * Vector3::y();
+///     assert!((reached - q).norm() < 1e-12);
+/// }
+/// ```
+pub fn subproblem2(
+    omega1: &Vector3<f64>,
+    omega2: &Vector3<f64>,
+    r: &Vector3<f64>,
+    p: &Vector3<f64>,
+    q: &Vector3<f64>,
+) -> Result<Subproblem2, IkError> {
+    let w1 = unit_axis(omega1, "the first axis ω₁")?;
+    let w2 = unit_axis(omega2, "the second axis ω₂")?;
+    check_finite("the common point r", r.iter())?;
+    check_finite("the point p", p.iter())?;
+    check_finite("the point q", q.iter())?;
+    let cross = w1.cross(&w2);
+    let cross_norm = cross.norm();
+    if cross_norm <= NEAR_ZERO {
+        return Err(IkError::ParallelAxes { cross: cross_norm });
+    }
+    let (u, v) = (p - r, q - r);
+    let s = scale_of(&[&u, &v], &[])?;
+    let (us, vs) = (u / s, v / s);
+    let (h2u, p2) = height_and_projection(&w2, &us);
+    let (h1v, q1) = height_and_projection(&w1, &vs);
+    let c12 = w1.dot(&w2);
+    let den = c12 * c12 - 1.0;
+    let alpha = (c12 * h2u - h1v) / den;
+    let beta = (c12 * h1v - h2u) / den;
+    let h2 = us.norm_squared() - alpha * alpha - beta * beta - 2.0 * alpha * beta * c12;
+    let gamma_squared = h2 / (cross_norm * cross_norm);
+    let mut out = Subproblem2 {
+        omega1: w1,
+        omega2: w2,
+        point: *r,
+        p: *p,
+        q: *q,
+        u,
+        v,
+        alpha: alpha * s,
+        beta: beta * s,
+        gamma_squared: gamma_squared * s * s,
+        circle_p: circle_of(&w2, r, h2u, &p2, s),
+        circle_q: circle_of(&w1, r, h1v, &q1, s),
+        intersections: Vec::new(),
+        steps: Vec::new(),
+        solutions: Solutions::Finite(Vec::new()),
+    };
+    let (nu, nv) = (us.norm(), vs.norm());
+    if (nu - nv).abs() > GEOMETRY_TOL * (1.0 / s).max(nu).max(nv) {
+        out.solutions = Solutions::NoSolution(Infeasible::DistancesDiffer {
+            p: nu * s,
+            q: nv * s,
+        });
+        return Ok(out);
+    }
+    let scale = (1.0 / s).max(nu).max(nv);
+    let tangent = TANGENT_TOL * scale * scale;
+    if h2 < -tangent {
+        out.solutions = Solutions::NoSolution(Infeasible::CirclesApart {
+            gamma_squared: out.gamma_squared,
+        });
+        return Ok(out);
+    }
+    let base = (w1 * alpha + w2 * beta) * s;
+    let zs = if h2 <= tangent {
+        vec![base]
+    } else {
+        let gamma = gamma_squared.sqrt() * s;
+        vec![base + cross * gamma, base - cross * gamma]
+    };
+    let mut pairs = Vec::with_capacity(zs.len());
+    for z in zs {
+        let c = r + z;
+        let step2 = sp1(&w2, r, p, &c, false)?;
+        let step1 = sp1(&w1, r, &c, q, false)?;
+        let (Some(&t2), Some(&t1)) = (
+            step2.solutions.values().first(),
+            step1.solutions.values().first(),
+        ) else {
+            continue;
+        };
+        let free = matches!(step2.solutions, Solutions::Infinite(_))
+            || matches!(step1.solutions, Solutions::Infinite(_));
+        if free {
+            out.intersections = vec![c];
+            out.steps = vec![[step2, step1]];
+            out.solutions = Solutions::Infinite([t1, t2]);
+            return Ok(out);
+        }
+        out.intersections.push(c);
+        out.steps.push([step2, step1]);
+        pairs.push([t1, t2]);
+    }
+    out.solutions = Solutions::Finite(pairs);
+    Ok(out)
+}
+
+/// Paden–Kahan subproblem 3 and its construction (see [`subproblem3`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Subproblem3 {
+    /// The unit axis direction `ω`.
+    pub omega: Vector3<f64>,
+    /// The point `r` on the axis.
+    pub point: Vector3<f64>,
+    /// The point `p` to rotate.
+    pub p: Vector3<f64>,
+    /// The point `q` to keep at distance `δ`.
+    pub q: Vector3<f64>,
+    /// The distance `δ` asked for.
+    pub delta: f64,
+    /// `u = p − r`.
+    pub u: Vector3<f64>,
+    /// `v = q − r`.
+    pub v: Vector3<f64>,
+    /// `u′ = u − ω ωᵀu` (projection onto the plane through `r` normal to `ω`).
+    pub u_proj: Vector3<f64>,
+    /// `v′ = v − ω ωᵀv`.
+    pub v_proj: Vector3<f64>,
+    /// The circle `p` travels on.
+    pub circle_p: Circle,
+    /// `q` projected onto the plane of `circle_p`: the centre of the circle where the sphere of
+    /// radius `δ` about `q` cuts that plane.
+    pub q_proj: Vector3<f64>,
+    /// `δ′² = δ² − (ωᵀ(p − q))²`, the squared radius of that circle (negative when the sphere misses
+    /// the plane).
+    pub delta_proj_squared: f64,
+    /// `θ₀ = atan2(ωᵀ(u′ × v′), u′ᵀv′)`, the angle that turns `u′` towards `v′`.
+    pub theta0: f64,
+    /// `cos φ = (‖u′‖² + ‖v′‖² − δ′²)/(2‖u′‖‖v′‖)` before clamping (`NaN` when `u′` or `v′` is 0).
+    pub cos_phi: f64,
+    /// `φ = acos(cos φ)` when there are finitely many solutions.
+    pub phi: Option<f64>,
+    /// The solution points `e^{[ξ]θ} p`, one per solution.
+    pub points: Vec<Vector3<f64>>,
+    /// `θ = θ₀ ± φ` (two), `θ₀` or `θ₀ + π` (one, tangent), any `θ` when `u′ = 0` or `v′ = 0` and
+    /// the distance matches, or none.
+    pub solutions: Solutions<f64>,
+}
+
+/// Paden–Kahan subproblem 3: the angles `θ` with `‖e^{[ξ]θ} p − q‖ = δ` for the zero-pitch screw
+/// about the axis through `r` with direction `ω` (normalised here).
+///
+/// With `u = p − r`, `v = q − r`, the projections `u′, v′` onto the plane normal to the axis and
+/// `δ′² = δ² − (ωᵀ(p − q))²` (the distance left once the height difference is taken out),
+///
+/// ```text
+/// θ = θ₀ ± φ,   θ₀ = atan2(ωᵀ(u′ × v′), u′ᵀv′),   φ = acos((‖u′‖² + ‖v′‖² − δ′²)/(2‖u′‖‖v′‖)):
+/// ```
+///
+/// two solutions when `|‖u′‖ − ‖v′‖| < δ′ < ‖u′‖ + ‖v′‖`, one at either end (within
+/// [`TANGENT_TOL`] on `cos φ`), none outside. When `u′ = 0` or `v′ = 0` the distance does not depend
+/// on `θ`: every `θ` works if it equals `δ`, none otherwise.
+///
+/// # Errors
+/// [`IkError::BadDistance`] for a negative or non-finite `δ`, [`IkError::NonFinite`] /
+/// [`IkError::ZeroAxis`] for bad input.
+///
+/// ```
+/// use nalgebra::Vector3;
+/// use rbot_core::ik::subproblem3;
+/// // Turn x̂ about z until it is √2 from ŷ: the point (cos θ, sin θ, 0) is at distance
+/// // √(2 − 2 sin θ) from ŷ, so θ = π or θ = 0 (θ₀ = π/2, φ = π/2).
+/// let s = subproblem3(&Vector3::z(), &Vector3::zeros(), &Vector3::x(), &Vector3::y(), 2f64.sqrt()).unwrap();
+/// let t = s.solutions.values();
+/// assert_eq!(t.len(), 2);
+/// assert!((t[0] - std::f64::consts::PI).abs() < 1e-12 && t[1].abs() < 1e-12);
+/// ```
+pub fn subproblem3(
+    omega: &Vector3<f64>,
+    r: &Vector3<f64>,
+    p: &Vector3<f64>,
+    q: &Vector3<f64>,
+    delta: f64,
+) -> Result<Subproblem3, IkError> {
+    let omega = unit_axis(omega, "the axis ω")?;
+    check_finite("the axis point r", r.iter())?;
+    check_finite("the point p", p.iter())?;
+    check_finite("the point q", q.iter())?;
+    if !(delta.is_finite() && delta >= 0.0) {
+        return Err(IkError::BadDistance(delta));
+    }
+    let (u, v) = (p - r, q - r);
+    let s = scale_of(&[&u, &v], &[delta])?;
+    let (us, vs, ds) = (u / s, v / s, delta / s);
+    let (hu, up) = height_and_projection(&omega, &us);
+    let (hv, vp) = height_and_projection(&omega, &vs);
+    let tol = GEOMETRY_TOL * (1.0 / s).max(us.norm()).max(vs.norm()).max(ds);
+    let height = hu - hv;
+    let dps = ds * ds - height * height;
+    let (a, b) = (up.norm(), vp.norm());
+    let theta0 = omega.dot(&up.cross(&vp)).atan2(up.dot(&vp));
+    let min = (a - b).hypot(height);
+    let max = (a + b).hypot(height);
+    let out_of_range = Solutions::NoSolution(Infeasible::DistanceOutOfRange {
+        delta,
+        min: min * s,
+        max: max * s,
+    });
+    let (cos_phi, phi, solutions) = if a <= tol || b <= tol {
+        // The distance is √((a − b)² + h²) whatever θ is (one of a, b is zero).
+        let solutions = if (ds - min).abs() <= tol {
+            Solutions::Infinite(0.0)
+        } else {
+            out_of_range
+        };
+        (f64::NAN, None, solutions)
+    } else {
+        let cos_phi = (a * a + b * b - dps) / (2.0 * a * b);
+        if cos_phi.abs() > 1.0 + TANGENT_TOL {
+            (cos_phi, None, out_of_range)
+        } else if cos_phi >= 1.0 - TANGENT_TOL {
+            (
+                cos_phi,
+                Some(0.0),
+                Solutions::Finite(vec![wrap_to_pi(theta0)]),
+            )
+        } else if cos_phi <= -1.0 + TANGENT_TOL {
+            let pi = std::f64::consts::PI;
+            (
+                cos_phi,
+                Some(pi),
+                Solutions::Finite(vec![wrap_to_pi(theta0 + pi)]),
+            )
+        } else {
+            let phi = cos_phi.acos();
+            (
+                cos_phi,
+                Some(phi),
+                Solutions::Finite(vec![wrap_to_pi(theta0 + phi), wrap_to_pi(theta0 - phi)]),
+            )
+        }
+    };
+    let points = solutions
+        .values()
+        .iter()
+        .map(|&t| r + crate::so3::exp(&(omega * t)) * us * s)
+        .collect();
+    let circle_p = circle_of(&omega, r, hu, &up, s);
+    let q_proj = q + omega * (height * s);
+    let (u_proj, v_proj) = (up * s, vp * s);
+    let delta_proj_squared = dps * s * s;
+    Ok(Subproblem3 {
+        omega,
+        point: *r,
+        p: *p,
+        q: *q,
+        delta,
+        u,
+        v,
+        u_proj,
+        v_proj,
+        circle_p,
+        q_proj,
+        delta_proj_squared,
+        theta0,
+        cos_phi,
+        phi,
+        points,
+        solutions,
+    })
+}
