@@ -10,7 +10,7 @@
 //! - **The Paden–Kahan subproblems** ([`subproblem1`], [`subproblem2`], [`subproblem3`]): rotations of a
 //!   point about one or two axes, solved geometrically. Each returns its solutions together with the
 //!   construction (projections, circles, intersection points) so that a lesson can draw it.
-//!   `elbow` chains them into the closed-form solution of the elbow manipulator (up to eight
+//!   [`elbow`] chains them into the closed-form solution of the elbow manipulator (up to eight
 //!   solutions), recording which subproblem fixed which joints.
 //! - **Numerical solvers** for any chain: Newton–Raphson in the form of Modern Robotics §6.2
 //!   (`newton_raphson`: `θ ← θ + J⁺ V` with the error twist `V` in the body or the space frame) and
@@ -22,17 +22,18 @@
 //!
 //! Nothing here panics or loops without bound: bad input is an [`IkError`], a target with no
 //! solution is an explicit value ([`Planar2rIk::Unreachable`], [`Solutions::NoSolution`], an
-//! `ElbowIk` with no solutions and its `ElbowFailure`s, a run with `converged = false`), and every
+//! [`ElbowIk`] with no solutions and its [`ElbowFailure`]s, a run with `converged = false`), and every
 //! iteration count is capped ([`MAX_IK_ITERATIONS`], [`MAX_RESTARTS`]).
 //!
 //! Angles are radians; closed-form solutions are wrapped to `(−π, π]`. Joint numbers in messages and
-//! in `ElbowStep::joints` are 1-based, as in the notes.
+//! in [`ElbowStep::joints`] are 1-based, as in the notes.
 
-use nalgebra::Vector3;
+use nalgebra::{DVector, Matrix4, Vector3};
 
-use crate::NEAR_ZERO;
 use crate::angles::wrap_to_pi;
-use crate::robot::RobotError;
+use crate::kinematics::{Pose, poe_space};
+use crate::robot::{AXIS_TOL, JointKind, Robot, RobotError};
+use crate::{NEAR_ZERO, se3};
 
 /// Relative tolerance of the 2R workspace boundary: a target with `|r − (l₁ + l₂)|` or
 /// `|r − |l₁ − l₂||` at most `REACH_TOL · (l₁ + l₂)` is on the boundary (one solution).
@@ -48,8 +49,8 @@ pub const GEOMETRY_TOL: f64 = 1e-9;
 /// (the two coincide); slightly beyond, the value is clamped rather than reported unreachable.
 pub const TANGENT_TOL: f64 = 1e-10;
 
-/// How far a target may be from SE(3) ([`crate::se3::distance`]) and still be accepted; it is then projected
-/// onto SE(3) ([`crate::se3::project`]) before solving, so that targets typed with rounded entries such as
+/// How far a target may be from SE(3) ([`se3::distance`]) and still be accepted; it is then projected
+/// onto SE(3) ([`se3::project`]) before solving, so that targets typed with rounded entries such as
 /// `0.866` work.
 pub const TARGET_TOL: f64 = 1e-3;
 
@@ -133,6 +134,23 @@ fn unit_axis(omega: &Vector3<f64>, what: &'static str) -> Result<Vector3<f64>, I
     // Divide by the largest component first, so that a huge axis vector does not overflow.
     let w = omega / omega.amax();
     Ok(w / w.norm())
+}
+
+/// A target accepted by the solvers: finite, within [`TARGET_TOL`] of SE(3), projected onto it.
+fn checked_transform(t: &Matrix4<f64>, what: &'static str) -> Result<Matrix4<f64>, IkError> {
+    check_finite(what, t.iter())?;
+    let d = se3::distance(t);
+    if d.is_nan() || d > TARGET_TOL {
+        return Err(IkError::NotTransform {
+            what,
+            why: if d.is_infinite() {
+                "its rotation block has a determinant ≤ 0".to_owned()
+            } else {
+                format!("it is {d:.3e} from SE(3) (at most {TARGET_TOL:e} is accepted)")
+            },
+        });
+    }
+    Ok(se3::project(t))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -945,4 +963,475 @@ pub fn subproblem3(
         points,
         solutions,
     })
+}
+
+// ---------------------------------------------------------------------------------------------
+// The elbow manipulator
+// ---------------------------------------------------------------------------------------------
+
+/// The geometry of an elbow manipulator read from its space screw axes ([`elbow_structure`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElbowStructure {
+    /// The unit directions `ω₁ … ω₆` of the joint axes at home.
+    pub omegas: [Vector3<f64>; 6],
+    /// A point on each axis: `ω × v`, the point of the axis closest to the origin.
+    pub points: [Vector3<f64>; 6],
+    /// `c₀ = S₁ ∩ S₂`, the shoulder point.
+    pub c0: Vector3<f64>,
+    /// `c₅ = S₄ ∩ S₅ ∩ S₆`, the wrist centre.
+    pub c5: Vector3<f64>,
+}
+
+/// The closest points of the lines `q₁ + s ω₁` and `q₂ + t ω₂` (unit directions), `None` when they
+/// are parallel: with `w₀ = q₁ − q₂`, `b = ω₁ᵀω₂`, `s = (b ω₂ᵀw₀ − ω₁ᵀw₀)/(1 − b²)`,
+/// `t = (ω₂ᵀw₀ − b ω₁ᵀw₀)/(1 − b²)`.
+fn closest_points(
+    q1: &Vector3<f64>,
+    w1: &Vector3<f64>,
+    q2: &Vector3<f64>,
+    w2: &Vector3<f64>,
+) -> Option<(Vector3<f64>, Vector3<f64>)> {
+    if w1.cross(w2).norm() <= AXIS_TOL {
+        return None;
+    }
+    let w0 = q1 - q2;
+    let b = w1.dot(w2);
+    let (d, e) = (w1.dot(&w0), w2.dot(&w0));
+    let den = 1.0 - b * b;
+    let s = (b * e - d) / den;
+    let t = (e - b * d) / den;
+    Some((q1 + w1 * s, q2 + w2 * t))
+}
+
+fn distance_to_line(x: &Vector3<f64>, q: &Vector3<f64>, w: &Vector3<f64>) -> f64 {
+    let d = x - q;
+    (d - w * w.dot(&d)).norm()
+}
+
+/// Checks that `robot` is an elbow manipulator and finds its special points: six revolute joints,
+/// axes 1 and 2 meeting at `c₀`, axis 3 parallel to axis 2, and axes 4, 5 and 6 meeting at the wrist
+/// centre `c₅` (axes 4–5 and 5–6 not parallel). Lines count as meeting when they pass within
+/// [`AXIS_TOL`]` · max(1, ‖qᵢ‖)` of each other, as parallel when `‖ωₐ × ω_b‖ ≤` [`AXIS_TOL`].
+///
+/// (The method of [`elbow`] itself needs only the intersections; "axis 3 parallel to axis 2" is part
+/// of the elbow manipulator's definition and is checked too.)
+///
+/// # Errors
+/// [`IkError::NotElbow`] naming the first property that fails.
+pub fn elbow_structure(robot: &Robot) -> Result<ElbowStructure, IkError> {
+    if robot.dof() != 6 {
+        return Err(IkError::NotElbow(format!(
+            "an elbow manipulator has 6 joints, but {} has {}",
+            robot.name(),
+            robot.dof()
+        )));
+    }
+    if let Some((i, j)) = robot
+        .joints()
+        .iter()
+        .enumerate()
+        .find(|(_, j)| j.kind != JointKind::Revolute)
+    {
+        return Err(IkError::NotElbow(format!(
+            "joint {} ({}) is prismatic, but every joint of an elbow manipulator is revolute",
+            i + 1,
+            j.name
+        )));
+    }
+    let mut omegas = [Vector3::zeros(); 6];
+    let mut points = [Vector3::zeros(); 6];
+    for i in 0..6 {
+        let s = robot.space_screw(i);
+        omegas[i] = se3::angular(&s);
+        points[i] = crate::robot::closest_axis_point(&s);
+    }
+    let tol = AXIS_TOL * points.iter().map(Vector3::norm).fold(1.0, f64::max);
+    let meet = |a: usize, b: usize, what: &str| -> Result<Vector3<f64>, IkError> {
+        let Some((pa, pb)) = closest_points(&points[a], &omegas[a], &points[b], &omegas[b]) else {
+            return Err(IkError::NotElbow(format!(
+                "axes {} and {} are parallel, so they do not meet at one point ({what})",
+                a + 1,
+                b + 1
+            )));
+        };
+        let gap = (pa - pb).norm();
+        if gap > tol {
+            return Err(IkError::NotElbow(format!(
+                "axes {} and {} do not meet: they pass {gap:.3e} m apart ({what})",
+                a + 1,
+                b + 1
+            )));
+        }
+        Ok((pa + pb) / 2.0)
+    };
+    let c0 = meet(0, 1, "the shoulder point c₀ = S₁ ∩ S₂")?;
+    let cross23 = omegas[1].cross(&omegas[2]).norm();
+    if cross23 > AXIS_TOL {
+        return Err(IkError::NotElbow(format!(
+            "axis 3 is not parallel to axis 2 (‖ω₂ × ω₃‖ = {cross23:.3e})"
+        )));
+    }
+    let c5 = meet(3, 4, "the wrist centre c₅ = S₄ ∩ S₅ ∩ S₆")?;
+    if omegas[4].cross(&omegas[5]).norm() <= AXIS_TOL {
+        return Err(IkError::NotElbow(
+            "axes 5 and 6 are parallel, so the wrist axes do not meet at one point".to_owned(),
+        ));
+    }
+    let miss = distance_to_line(&c5, &points[5], &omegas[5]);
+    if miss > tol {
+        return Err(IkError::NotElbow(format!(
+            "axis 6 misses the point where axes 4 and 5 meet by {miss:.3e} m, so the wrist axes do not meet at one point c₅"
+        )));
+    }
+    Ok(ElbowStructure {
+        omegas,
+        points,
+        c0,
+        c5,
+    })
+}
+
+/// A subproblem as one step of a closed-form solution.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SubproblemStep {
+    /// Subproblem 1 (one joint).
+    One(Subproblem1),
+    /// Subproblem 2 (two joints).
+    Two(Subproblem2),
+    /// Subproblem 3 (one joint).
+    Three(Subproblem3),
+}
+
+impl SubproblemStep {
+    /// The subproblem's number, 1, 2 or 3.
+    pub fn number(&self) -> u8 {
+        match self {
+            Self::One(_) => 1,
+            Self::Two(_) => 2,
+            Self::Three(_) => 3,
+        }
+    }
+}
+
+/// One step of the elbow manipulator's solution: which subproblem fixed which joints.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElbowStep {
+    /// The joints this step solved (1-based).
+    pub joints: Vec<usize>,
+    /// The equation solved, for display.
+    pub equation: &'static str,
+    /// The subproblem with its construction.
+    pub subproblem: SubproblemStep,
+    /// Which of the subproblem's solutions ([`Solutions::values`]) this solution took.
+    pub branch: usize,
+}
+
+/// One closed-form solution of the elbow manipulator, with the steps that produced it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElbowSolution {
+    /// `θ₁ … θ₆`, radians in `(−π, π]`.
+    pub theta: DVector<f64>,
+    /// The four steps in the notes' order: subproblem 3 for joint 3, subproblem 2 for joints 1–2,
+    /// subproblem 2 for joints 4–5, subproblem 1 for joint 6.
+    pub steps: Vec<ElbowStep>,
+    /// Joints left free by a singular target (a continuum of solutions), set to 0 here.
+    pub free_joints: Vec<usize>,
+    /// `‖T(θ) − T_d‖_F`, the forward kinematics' distance from the (projected) target.
+    pub residual: f64,
+    /// Whether `θ` is within the robot's joint limits.
+    pub within_limits: bool,
+}
+
+/// A branch of the elbow solution that ended: a subproblem had no solution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElbowFailure {
+    /// The subproblem that failed, 1, 2 or 3.
+    pub subproblem: u8,
+    /// The joints it was to solve (1-based).
+    pub joints: Vec<usize>,
+    /// Why it has no solution.
+    pub reason: Infeasible,
+    /// The joint values fixed before it, `(joint, θ)`.
+    pub known: Vec<(usize, f64)>,
+}
+
+impl ElbowFailure {
+    /// The failure in words, e.g. "subproblem 3 for joint 3: …".
+    pub fn describe(&self) -> String {
+        let joints: Vec<String> = self.joints.iter().map(ToString::to_string).collect();
+        let noun = if self.joints.len() == 1 {
+            "joint"
+        } else {
+            "joints"
+        };
+        format!(
+            "subproblem {} for {noun} {}: {}",
+            self.subproblem,
+            joints.join(" and "),
+            self.reason
+        )
+    }
+}
+
+/// Every closed-form solution of the elbow manipulator for one target ([`elbow`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElbowIk {
+    /// The robot's axes and special points.
+    pub structure: ElbowStructure,
+    /// The target `T_d`, projected onto SE(3).
+    pub target: Matrix4<f64>,
+    /// `g = T_d M⁻¹`, so that `e^{[S₁]θ₁}⋯e^{[S₆]θ₆} = g`.
+    pub g: Matrix4<f64>,
+    /// `g c₅`, where the wrist centre must go.
+    pub wrist_target: Vector3<f64>,
+    /// `δ = ‖g c₅ − c₀‖`, the distance subproblem 3 must produce.
+    pub delta: f64,
+    /// `p₆ = c₅ + ω₆`, the point on axis 6 used by subproblem 2 for joints 4–5.
+    pub axis6_point: Vector3<f64>,
+    /// `c₅ + n` with `n ⟂ ω₆` a unit vector, the point off axis 6 used by subproblem 1 for joint 6.
+    pub off_axis6_point: Vector3<f64>,
+    /// The solutions (up to 8; none when the target is unreachable).
+    pub solutions: Vec<ElbowSolution>,
+    /// The branches that ended without a solution, with the reason.
+    pub failures: Vec<ElbowFailure>,
+}
+
+impl ElbowIk {
+    /// Why there is no solution (the first failure), or `None` when there is one.
+    pub fn unreachable_reason(&self) -> Option<String> {
+        if self.solutions.is_empty() {
+            Some(self.failures.first().map_or_else(
+                || "no branch produced a solution".to_owned(),
+                ElbowFailure::describe,
+            ))
+        } else {
+            None
+        }
+    }
+}
+
+fn apply(pose: &Pose, x: &Vector3<f64>) -> Vector3<f64> {
+    pose.r * x + pose.p
+}
+
+fn pose_inverse(pose: &Pose) -> Pose {
+    let rt = pose.r.transpose();
+    Pose {
+        r: rt,
+        p: -(rt * pose.p),
+    }
+}
+
+/// The free joints of a subproblem-2 step (`outer`, `inner`) when its solution is a continuum.
+fn free_of_sp2(sp: &Subproblem2, outer: usize, inner: usize, free: &mut Vec<usize>) {
+    if let Some([inner_step, outer_step]) = sp.steps.first()
+        && matches!(sp.solutions, Solutions::Infinite(_))
+    {
+        if matches!(outer_step.solutions, Solutions::Infinite(_)) {
+            free.push(outer);
+        }
+        if matches!(inner_step.solutions, Solutions::Infinite(_)) {
+            free.push(inner);
+        }
+    }
+}
+
+const EQ_ELBOW: &str = "‖e^[ξ₃]θ₃ c₅ − c₀‖ = ‖g c₅ − c₀‖";
+const EQ_SHOULDER: &str = "e^[ξ₁]θ₁ e^[ξ₂]θ₂ (e^[ξ₃]θ₃ c₅) = g c₅";
+const EQ_WRIST: &str = "e^[ξ₄]θ₄ e^[ξ₅]θ₅ p₆ = (e^[ξ₁]θ₁ e^[ξ₂]θ₂ e^[ξ₃]θ₃)⁻¹ g p₆";
+const EQ_ROLL: &str = "e^[ξ₆]θ₆ p = (e^[ξ₁]θ₁ ⋯ e^[ξ₅]θ₅)⁻¹ g p";
+
+/// The closed-form inverse kinematics of an elbow manipulator (Paden's method, course notes
+/// (4.7.5)–(4.7.11)), with `g = T_d M⁻¹` so that `e^{[ξ₁]θ₁}⋯e^{[ξ₆]θ₆} = g`:
+///
+/// 1. **Joint 3, subproblem 3.** The wrist axes meet at `c₅`, so `e^{[ξ₁]θ₁}e^{[ξ₂]θ₂}e^{[ξ₃]θ₃} c₅ = g c₅`;
+///    joints 1 and 2 do not move `c₀`, so `‖e^{[ξ₃]θ₃} c₅ − c₀‖ = ‖g c₅ − c₀‖ = δ`.
+/// 2. **Joints 1–2, subproblem 2** about the axes meeting at `c₀`:
+///    `e^{[ξ₁]θ₁}e^{[ξ₂]θ₂} (e^{[ξ₃]θ₃} c₅) = g c₅`.
+/// 3. **Joints 4–5, subproblem 2** about the axes meeting at `c₅`, applied to `p₆` on axis 6 (which
+///    joint 6 does not move): `e^{[ξ₄]θ₄}e^{[ξ₅]θ₅} p₆ = (e^{[ξ₁]θ₁}e^{[ξ₂]θ₂}e^{[ξ₃]θ₃})⁻¹ g p₆`.
+/// 4. **Joint 6, subproblem 1** on a point `p` off axis 6:
+///    `e^{[ξ₆]θ₆} p = (e^{[ξ₁]θ₁}⋯e^{[ξ₅]θ₅})⁻¹ g p`.
+///
+/// Every branch is followed, giving up to 2 × 2 × 2 = 8 solutions, each with its steps
+/// ([`ElbowSolution::steps`]). At a singular target a subproblem has a continuum of solutions: one
+/// member is used (free joints at 0, listed in [`ElbowSolution::free_joints`]). An **unreachable
+/// target is not an error**: the result has no solutions and [`ElbowIk::failures`] says which
+/// subproblem failed and why ([`ElbowIk::unreachable_reason`]). Joint limits are not imposed; each
+/// solution says whether it is within them.
+///
+/// # Errors
+/// [`IkError::NotElbow`] from [`elbow_structure`]; [`IkError::NonFinite`] or
+/// [`IkError::NotTransform`] for a target that is not (within [`TARGET_TOL`]) in SE(3).
+pub fn elbow(robot: &Robot, target: &Matrix4<f64>) -> Result<ElbowIk, IkError> {
+    let structure = elbow_structure(robot)?;
+    let target = checked_transform(target, "the target")?;
+    let g = target * se3::inverse(robot.home());
+    let gp = Pose::from_matrix(&g);
+    let (w, q, c0, c5) = (
+        structure.omegas,
+        structure.points,
+        structure.c0,
+        structure.c5,
+    );
+    let normal = (w[4] - w[5] * w[4].dot(&w[5])).normalize();
+    let wrist_target = apply(&gp, &c5);
+    let delta = (wrist_target - c0).norm();
+    let mut solver = ElbowSolver {
+        robot,
+        w,
+        c5,
+        gp,
+        target,
+        axis6_point: c5 + w[5],
+        off_axis6_point: c5 + normal,
+        solutions: Vec::new(),
+        failures: Vec::new(),
+    };
+    let elbow_sp = subproblem3(&w[2], &q[2], &c5, &c0, delta)?;
+    if let Some(reason) = elbow_sp.solutions.infeasible() {
+        solver.fail(3, vec![3], reason, Vec::new());
+    }
+    for (b3, &t3) in elbow_sp.solutions.values().iter().enumerate() {
+        let e3 = Pose::exp(&robot.space_screw(2), t3);
+        let shoulder = subproblem2(&w[0], &w[1], &c0, &apply(&e3, &c5), &wrist_target)?;
+        if let Some(reason) = shoulder.solutions.infeasible() {
+            solver.fail(2, vec![1, 2], reason, vec![(3, t3)]);
+        }
+        let mut free = Vec::new();
+        if matches!(elbow_sp.solutions, Solutions::Infinite(_)) {
+            free.push(3);
+        }
+        free_of_sp2(&shoulder, 1, 2, &mut free);
+        for (b12, &[t1, t2]) in shoulder.solutions.values().iter().enumerate() {
+            let e123 = Pose::exp(&robot.space_screw(0), t1)
+                .compose(&Pose::exp(&robot.space_screw(1), t2))
+                .compose(&e3);
+            let steps = vec![
+                ElbowStep {
+                    joints: vec![3],
+                    equation: EQ_ELBOW,
+                    subproblem: SubproblemStep::Three(elbow_sp.clone()),
+                    branch: b3,
+                },
+                ElbowStep {
+                    joints: vec![1, 2],
+                    equation: EQ_SHOULDER,
+                    subproblem: SubproblemStep::Two(shoulder.clone()),
+                    branch: b12,
+                },
+            ];
+            solver.wrist_and_roll([t1, t2, t3], &e123, &steps, &free)?;
+        }
+    }
+    let ElbowSolver {
+        axis6_point,
+        off_axis6_point,
+        solutions,
+        failures,
+        ..
+    } = solver;
+    Ok(ElbowIk {
+        structure,
+        target,
+        g,
+        wrist_target,
+        delta,
+        axis6_point,
+        off_axis6_point,
+        solutions,
+        failures,
+    })
+}
+
+/// The state shared by the branches of [`elbow`].
+struct ElbowSolver<'a> {
+    robot: &'a Robot,
+    w: [Vector3<f64>; 6],
+    c5: Vector3<f64>,
+    gp: Pose,
+    target: Matrix4<f64>,
+    axis6_point: Vector3<f64>,
+    off_axis6_point: Vector3<f64>,
+    solutions: Vec<ElbowSolution>,
+    failures: Vec<ElbowFailure>,
+}
+
+impl ElbowSolver<'_> {
+    fn fail(
+        &mut self,
+        subproblem: u8,
+        joints: Vec<usize>,
+        reason: Infeasible,
+        known: Vec<(usize, f64)>,
+    ) {
+        self.failures.push(ElbowFailure {
+            subproblem,
+            joints,
+            reason,
+            known,
+        });
+    }
+
+    /// Steps 3 and 4 of [`elbow`] once `θ₁, θ₂, θ₃` are fixed (`e123 = e^{[S₁]θ₁}e^{[S₂]θ₂}e^{[S₃]θ₃}`).
+    fn wrist_and_roll(
+        &mut self,
+        [t1, t2, t3]: [f64; 3],
+        e123: &Pose,
+        steps: &[ElbowStep],
+        free: &[usize],
+    ) -> Result<(), IkError> {
+        let (w, c5, p6, off) = (self.w, self.c5, self.axis6_point, self.off_axis6_point);
+        let screw = |i: usize| self.robot.space_screw(i);
+        let rest = pose_inverse(e123).compose(&self.gp);
+        let wrist = subproblem2(&w[3], &w[4], &c5, &p6, &apply(&rest, &p6))?;
+        if let Some(reason) = wrist.solutions.infeasible() {
+            self.fail(2, vec![4, 5], reason, vec![(1, t1), (2, t2), (3, t3)]);
+        }
+        for (b45, &[t4, t5]) in wrist.solutions.values().iter().enumerate() {
+            let e5 = e123
+                .compose(&Pose::exp(&screw(3), t4))
+                .compose(&Pose::exp(&screw(4), t5));
+            let rest = pose_inverse(&e5).compose(&self.gp);
+            let roll = subproblem1(&w[5], &c5, &off, &apply(&rest, &off))?;
+            if let Some(reason) = roll.solutions.infeasible() {
+                let known = vec![(1, t1), (2, t2), (3, t3), (4, t4), (5, t5)];
+                self.fail(1, vec![6], reason, known);
+            }
+            for &t6 in &roll.solutions.values() {
+                let theta = DVector::from_iterator(
+                    6,
+                    [t1, t2, t3, t4, t5, t6].iter().map(|&t| wrap_to_pi(t)),
+                );
+                let mut free_joints = free.to_vec();
+                free_of_sp2(&wrist, 4, 5, &mut free_joints);
+                if matches!(roll.solutions, Solutions::Infinite(_)) {
+                    free_joints.push(6);
+                }
+                free_joints.sort_unstable();
+                let reached = poe_space(self.robot.home(), self.robot.space_screws(), &theta);
+                let mut all_steps = steps.to_vec();
+                all_steps.push(ElbowStep {
+                    joints: vec![4, 5],
+                    equation: EQ_WRIST,
+                    subproblem: SubproblemStep::Two(wrist.clone()),
+                    branch: b45,
+                });
+                all_steps.push(ElbowStep {
+                    joints: vec![6],
+                    equation: EQ_ROLL,
+                    subproblem: SubproblemStep::One(roll.clone()),
+                    branch: 0,
+                });
+                self.solutions.push(ElbowSolution {
+                    within_limits: self.robot.within_limits(&theta),
+                    theta,
+                    steps: all_steps,
+                    free_joints,
+                    residual: (reached - self.target).norm(),
+                });
+            }
+        }
+        Ok(())
+    }
 }
