@@ -13,11 +13,11 @@
 //!   [`elbow`] chains them into the closed-form solution of the elbow manipulator (up to eight
 //!   solutions), recording which subproblem fixed which joints.
 //! - **Numerical solvers** for any chain: Newton–Raphson in the form of Modern Robotics §6.2
-//!   (`newton_raphson`: `θ ← θ + J⁺ V` with the error twist `V` in the body or the space frame) and
-//!   damped least squares with joint limits (`damped_least_squares`:
-//!   `Δθ = Jᵀ(J Jᵀ + λ² I)⁻¹ V`). Both return every iterate (`IkIterate`) so that a lesson can step
-//!   through the iteration. `solve_with_restarts` retries from seeded random configurations.
-//!   `pseudo_inverse` is the SVD pseudo-inverse they use; it never produces `NaN` on a
+//!   ([`newton_raphson`]: `θ ← θ + J⁺ V` with the error twist `V` in the body or the space frame) and
+//!   damped least squares with joint limits ([`damped_least_squares`]:
+//!   `Δθ = Jᵀ(J Jᵀ + λ² I)⁻¹ V`). Both return every iterate ([`IkIterate`]) so that a lesson can step
+//!   through the iteration. [`solve_with_restarts`] retries from seeded random configurations.
+//!   [`pseudo_inverse`] is the SVD pseudo-inverse they use; it never produces `NaN` on a
 //!   rank-deficient matrix.
 //!
 //! Nothing here panics or loops without bound: bad input is an [`IkError`], a target with no
@@ -28,10 +28,12 @@
 //! Angles are radians; closed-form solutions are wrapped to `(−π, π]`. Joint numbers in messages and
 //! in [`ElbowStep::joints`] are 1-based, as in the notes.
 
-use nalgebra::{DVector, Matrix4, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix4, Matrix6xX, SVD, Vector3, Vector6};
 
 use crate::angles::wrap_to_pi;
-use crate::kinematics::{Pose, poe_space};
+use crate::kinematics::{Pose, body_jacobian, poe_body, poe_space, space_jacobian};
+use crate::manipulability::MAX_JACOBIAN_DIM;
+use crate::planning::SplitMix64;
 use crate::robot::{AXIS_TOL, JointKind, Robot, RobotError};
 use crate::{NEAR_ZERO, se3};
 
@@ -57,8 +59,11 @@ pub const TARGET_TOL: f64 = 1e-3;
 /// The most iterations a numerical solver may be asked for.
 pub const MAX_IK_ITERATIONS: usize = 10_000;
 
-/// The most random restarts `solve_with_restarts` may be asked for.
+/// The most random restarts [`solve_with_restarts`] may be asked for.
 pub const MAX_RESTARTS: usize = 10_000;
+
+/// Iteration cap of each SVD (so that no input can make it loop for ever).
+const SVD_MAX_ITERATIONS: usize = 1000;
 
 /// Why an inverse-kinematics problem could not be posed (as opposed to having no solution, which is
 /// a value).
@@ -1434,4 +1439,690 @@ impl ElbowSolver<'_> {
         }
         Ok(())
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Numerical inverse kinematics
+// ---------------------------------------------------------------------------------------------
+
+/// The pseudo-inverse `J⁺ = V Σ⁺ Uᵀ` from the SVD `J = U Σ Vᵀ`, where `Σ⁺` inverts the singular
+/// values `σᵢ > rcond · σ_max` and sets the others to zero. A rank-deficient (even zero) matrix gives
+/// a finite `J⁺`, never `NaN`; `J⁺J` is then the projection onto the row space that is kept.
+///
+/// # Errors
+/// [`IkError::NonFinite`] for a non-finite entry, [`IkError::BadOption`] for a negative or
+/// non-finite `rcond`, [`IkError::Dimension`] for more than [`MAX_JACOBIAN_DIM`] rows or columns,
+/// [`IkError::SvdFailed`] if the SVD does not converge.
+///
+/// ```
+/// use nalgebra::DMatrix;
+/// use rbot_core::ik::pseudo_inverse;
+/// // A rank-1 matrix: [[1, 2], [2, 4]]⁺ = [[1, 2], [2, 4]] / 25.
+/// let j = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 2.0, 4.0]);
+/// let p = pseudo_inverse(&j, 1e-12).unwrap();
+/// assert!((p - &j / 25.0).norm() < 1e-14);
+/// assert_eq!(pseudo_inverse(&DMatrix::zeros(6, 3), 1e-12).unwrap(), DMatrix::zeros(3, 6));
+/// ```
+pub fn pseudo_inverse(j: &DMatrix<f64>, rcond: f64) -> Result<DMatrix<f64>, IkError> {
+    if !(rcond.is_finite() && rcond >= 0.0) {
+        return Err(IkError::BadOption(format!(
+            "the pseudo-inverse tolerance must be a finite number ≥ 0, got {rcond}"
+        )));
+    }
+    check_finite("the matrix", j.iter())?;
+    let (m, n) = j.shape();
+    if m > MAX_JACOBIAN_DIM || n > MAX_JACOBIAN_DIM {
+        return Err(IkError::Dimension(format!(
+            "a {m} × {n} matrix is larger than the {MAX_JACOBIAN_DIM} × {MAX_JACOBIAN_DIM} accepted"
+        )));
+    }
+    if m == 0 || n == 0 {
+        return Ok(DMatrix::zeros(n, m));
+    }
+    let svd = SVD::try_new(j.clone(), true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
+        .ok_or(IkError::SvdFailed)?;
+    let (Some(u), Some(v_t)) = (svd.u, svd.v_t) else {
+        return Err(IkError::SvdFailed);
+    };
+    let sigma_max = svd.singular_values.iter().copied().fold(0.0, f64::max);
+    let cutoff = rcond * sigma_max;
+    let mut out = DMatrix::zeros(n, m);
+    for (i, &sigma) in svd.singular_values.iter().enumerate() {
+        if sigma > cutoff && sigma > 0.0 {
+            out += v_t.row(i).transpose() * u.column(i).transpose() / sigma;
+        }
+    }
+    Ok(out)
+}
+
+/// The damped least-squares step `Δθ = Jᵀ(J Jᵀ + λ² I)⁻¹ V`, evaluated through the SVD of `J` as
+/// `Σᵢ σᵢ/(σᵢ² + λ²) vᵢ uᵢᵀ V` (the same value, finite for every `J` when `λ > 0`).
+fn dls_step(j: &DMatrix<f64>, twist: &DVector<f64>, damping: f64) -> Result<DVector<f64>, IkError> {
+    let n = j.ncols();
+    if n == 0 {
+        return Ok(DVector::zeros(0));
+    }
+    let svd = SVD::try_new(j.clone(), true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
+        .ok_or(IkError::SvdFailed)?;
+    let (Some(u), Some(v_t)) = (svd.u, svd.v_t) else {
+        return Err(IkError::SvdFailed);
+    };
+    let mut step = DVector::zeros(n);
+    let l2 = damping * damping;
+    for (i, &sigma) in svd.singular_values.iter().enumerate() {
+        let weight = sigma / (sigma * sigma + l2);
+        if weight > 0.0 {
+            step += v_t.row(i).transpose() * (u.column(i).dot(twist) * weight);
+        }
+    }
+    Ok(step)
+}
+
+/// The frame of the error twist and Jacobian of the numerical solvers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum ErrorFrame {
+    /// `V_b = log(T_sb⁻¹ T_sd)` with the body Jacobian `J_b` (MR's `IKinBody`).
+    #[default]
+    Body,
+    /// `V_s = Ad_{T_sb} V_b` with the space Jacobian `J_s` (MR's `IKinSpace`).
+    Space,
+}
+
+/// The body error twist `V_b = log(T_sb⁻¹ T_sd)` (as a vector `[ω_b; v_b]`): the twist that, followed
+/// for unit time in the current tool frame, takes `T_sb` to `T_sd`.
+pub fn body_error_twist(t_sb: &Matrix4<f64>, t_sd: &Matrix4<f64>) -> Vector6<f64> {
+    se3::log(&(se3::inverse(t_sb) * t_sd))
+}
+
+/// The space error twist `V_s = Ad_{T_sb} V_b = Ad_{T_sb} log(T_sb⁻¹ T_sd)`, the same motion seen in
+/// the space frame.
+pub fn space_error_twist(t_sb: &Matrix4<f64>, t_sd: &Matrix4<f64>) -> Vector6<f64> {
+    Pose::from_matrix(t_sb).adjoint_apply(&body_error_twist(t_sb, t_sd))
+}
+
+/// Options shared by the numerical solvers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkOptions {
+    /// `ε_ω`: converged when `‖ω‖ ≤ eomg` (radians) …
+    pub eomg: f64,
+    /// `ε_v`: … and `‖v‖ ≤ ev` (metres), for the error twist `[ω; v]`.
+    pub ev: f64,
+    /// The most steps taken (at most [`MAX_IK_ITERATIONS`]).
+    pub max_iterations: usize,
+    /// The frame of the error twist and Jacobian.
+    pub frame: ErrorFrame,
+    /// Relative tolerance of the pseudo-inverse (Newton–Raphson): singular values
+    /// `≤ rcond · σ_max` are treated as zero.
+    pub rcond: f64,
+    /// Stop as [`StopReason::Stalled`] when a step changes `θ` by less than this (`‖Δθ‖`).
+    pub stall_step: f64,
+}
+
+impl Default for IkOptions {
+    /// `ε_ω = ε_v = 10⁻⁶`, 100 iterations, body frame, `rcond = 10⁻¹⁰`, stall below `10⁻¹²`.
+    fn default() -> Self {
+        Self {
+            eomg: 1e-6,
+            ev: 1e-6,
+            max_iterations: 100,
+            frame: ErrorFrame::Body,
+            rcond: 1e-10,
+            stall_step: 1e-12,
+        }
+    }
+}
+
+impl IkOptions {
+    fn check(&self) -> Result<(), IkError> {
+        let nonneg = |x: f64| x.is_finite() && x >= 0.0;
+        if !(nonneg(self.eomg) && nonneg(self.ev)) {
+            return Err(IkError::BadOption(format!(
+                "the tolerances must be finite numbers ≥ 0, got eomg = {} and ev = {}",
+                self.eomg, self.ev
+            )));
+        }
+        if self.max_iterations > MAX_IK_ITERATIONS {
+            return Err(IkError::BadOption(format!(
+                "at most {MAX_IK_ITERATIONS} iterations, got {}",
+                self.max_iterations
+            )));
+        }
+        if !(nonneg(self.rcond) && nonneg(self.stall_step)) {
+            return Err(IkError::BadOption(format!(
+                "rcond and stall_step must be finite numbers ≥ 0, got {} and {}",
+                self.rcond, self.stall_step
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Options of damped least squares ([`damped_least_squares`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DlsOptions {
+    /// The damping `λ > 0` in `Δθ = Jᵀ(J Jᵀ + λ² I)⁻¹ V`.
+    pub damping: f64,
+    /// If set, a step longer than this (`‖Δθ‖`) is scaled down to this length.
+    pub max_step: Option<f64>,
+    /// Clamp `θ` into the joint limits after every step.
+    pub clamp_to_limits: bool,
+}
+
+impl Default for DlsOptions {
+    /// `λ = 0.01`, steps of at most 0.5, clamped to the limits.
+    fn default() -> Self {
+        Self {
+            damping: 0.01,
+            max_step: Some(0.5),
+            clamp_to_limits: true,
+        }
+    }
+}
+
+impl DlsOptions {
+    fn check(&self) -> Result<(), IkError> {
+        if !(self.damping.is_finite() && self.damping > 0.0) {
+            return Err(IkError::BadOption(format!(
+                "the damping λ must be a finite number > 0, got {}",
+                self.damping
+            )));
+        }
+        if let Some(s) = self.max_step
+            && !(s.is_finite() && s > 0.0)
+        {
+            return Err(IkError::BadOption(format!(
+                "the step limit must be a finite number > 0, got {s}"
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// One iterate of a numerical solver, for stepping through the iteration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IkIterate {
+    /// The joint values `θᵏ`.
+    pub theta: DVector<f64>,
+    /// The error twist `[ω; v]` at `θᵏ` (`V_b` or `V_s`, see [`ErrorFrame`]).
+    pub error_twist: Vector6<f64>,
+    /// `‖ω‖`, radians.
+    pub error_angular: f64,
+    /// `‖v‖`, metres.
+    pub error_linear: f64,
+    /// The step `Δθ = θᵏ⁺¹ − θᵏ` taken from here (after clamping and step limiting). The last
+    /// iterate's step is zero, except when the run [`StopReason::Stalled`], where it is the
+    /// negligible step that was not taken.
+    pub step: DVector<f64>,
+}
+
+/// Why a numerical solver stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum StopReason {
+    /// `‖ω‖ ≤ ε_ω` and `‖v‖ ≤ ε_v`.
+    Converged,
+    /// The iteration cap was reached.
+    MaxIterations,
+    /// A step changed `θ` by less than [`IkOptions::stall_step`] without converging: the error lies
+    /// (almost) outside the range of `J` — a singular configuration, a target out of reach, or joints
+    /// held at their limits.
+    Stalled,
+    /// A value became non-finite (or an SVD failed); the last finite iterate is kept.
+    NonFinite,
+}
+
+/// The record of one numerical run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IkRun {
+    /// Every iterate, the start first, the final one last.
+    pub iterates: Vec<IkIterate>,
+    /// Whether the tolerances were met.
+    pub converged: bool,
+    /// Why it stopped.
+    pub stop: StopReason,
+    /// The final joint values (the last iterate's).
+    pub theta: DVector<f64>,
+    /// The frame of the error twists.
+    pub frame: ErrorFrame,
+}
+
+impl IkRun {
+    /// The number of steps taken (iterates after the start).
+    pub fn iterations(&self) -> usize {
+        self.iterates.len().saturating_sub(1)
+    }
+
+    /// The final iterate.
+    pub fn last(&self) -> Option<&IkIterate> {
+        self.iterates.last()
+    }
+}
+
+/// The forward kinematics, error twist and Jacobian of a chain in one frame.
+struct Chain<'a> {
+    frame: ErrorFrame,
+    screws: &'a Matrix6xX<f64>,
+    home: &'a Matrix4<f64>,
+}
+
+impl Chain<'_> {
+    fn error(&self, theta: &DVector<f64>, target: &Matrix4<f64>) -> Vector6<f64> {
+        match self.frame {
+            ErrorFrame::Body => body_error_twist(&poe_body(self.home, self.screws, theta), target),
+            ErrorFrame::Space => {
+                space_error_twist(&poe_space(self.home, self.screws, theta), target)
+            }
+        }
+    }
+
+    fn jacobian(&self, theta: &DVector<f64>) -> DMatrix<f64> {
+        let j = match self.frame {
+            ErrorFrame::Body => body_jacobian(self.screws, theta),
+            ErrorFrame::Space => space_jacobian(self.screws, theta),
+        };
+        DMatrix::from_column_slice(6, j.ncols(), j.as_slice())
+    }
+}
+
+/// How a step is computed.
+enum Update<'a> {
+    Newton,
+    Dls(DlsOptions, &'a Robot),
+}
+
+fn run(
+    chain: &Chain<'_>,
+    target: &Matrix4<f64>,
+    theta0: &DVector<f64>,
+    options: &IkOptions,
+    update: &Update<'_>,
+) -> IkRun {
+    let n = theta0.len();
+    let mut theta = theta0.clone();
+    let mut iterates = Vec::with_capacity(options.max_iterations.min(256) + 1);
+    let finish = |iterates: Vec<IkIterate>, theta: DVector<f64>, stop: StopReason| IkRun {
+        iterates,
+        converged: stop == StopReason::Converged,
+        stop,
+        theta,
+        frame: chain.frame,
+    };
+    let mut k = 0;
+    loop {
+        let twist = chain.error(&theta, target);
+        let error_angular = se3::angular(&twist).norm();
+        let error_linear = se3::linear(&twist).norm();
+        let mut iterate = IkIterate {
+            theta: theta.clone(),
+            error_twist: twist,
+            error_angular,
+            error_linear,
+            step: DVector::zeros(n),
+        };
+        let stop = if !(error_angular.is_finite() && error_linear.is_finite()) {
+            Some(StopReason::NonFinite)
+        } else if error_angular <= options.eomg && error_linear <= options.ev {
+            Some(StopReason::Converged)
+        } else if k >= options.max_iterations {
+            Some(StopReason::MaxIterations)
+        } else {
+            None
+        };
+        if let Some(stop) = stop {
+            iterates.push(iterate);
+            return finish(iterates, theta, stop);
+        }
+        let j = chain.jacobian(&theta);
+        let v = DVector::from_column_slice(twist.as_slice());
+        let raw = match update {
+            Update::Newton => pseudo_inverse(&j, options.rcond).map(|p| p * v),
+            Update::Dls(dls, _) => dls_step(&j, &v, dls.damping),
+        };
+        let Ok(mut raw) = raw else {
+            iterates.push(iterate);
+            return finish(iterates, theta, StopReason::NonFinite);
+        };
+        let mut next = match update {
+            Update::Newton => &theta + &raw,
+            Update::Dls(dls, robot) => {
+                if let Some(limit) = dls.max_step {
+                    let len = raw.norm();
+                    if len > limit {
+                        raw *= limit / len;
+                    }
+                }
+                let next = &theta + &raw;
+                if dls.clamp_to_limits {
+                    robot.clamp_to_limits(&next)
+                } else {
+                    next
+                }
+            }
+        };
+        if !next.iter().all(|x| x.is_finite()) {
+            iterates.push(iterate);
+            return finish(iterates, theta, StopReason::NonFinite);
+        }
+        let applied = &next - &theta;
+        let stalled = applied.norm() < options.stall_step;
+        iterate.step = applied;
+        iterates.push(iterate);
+        if stalled {
+            return finish(iterates, theta, StopReason::Stalled);
+        }
+        std::mem::swap(&mut theta, &mut next);
+        k += 1;
+    }
+}
+
+/// Newton–Raphson on a screw list (MR's `IKinBody` / `IKinSpace` with options): `screws` are the
+/// body screw axes `Bᵢ` for [`ErrorFrame::Body`] (`T(θ) = M e^{[B₁]θ₁}⋯`) and the space screw axes
+/// `Sᵢ` for [`ErrorFrame::Space`] (`T(θ) = e^{[S₁]θ₁}⋯ M`). Each step is
+///
+/// ```text
+/// body:   V_b = log(T_sb(θ)⁻¹ T_sd),        θ ← θ + J_b(θ)⁺ V_b,
+/// space:  V_s = Ad_{T_sb(θ)} V_b,           θ ← θ + J_s(θ)⁺ V_s,
+/// ```
+///
+/// until `‖ω‖ ≤ ε_ω` and `‖v‖ ≤ ε_v` for the error twist `[ω; v]`, at most
+/// [`IkOptions::max_iterations`] steps. The target is projected onto SE(3) first.
+///
+/// # Errors
+/// [`IkError::Dimension`] when `θ₀` does not have one entry per screw, [`IkError::NonFinite`],
+/// [`IkError::NotTransform`] (`M` or `T_sd` more than [`TARGET_TOL`] from SE(3)),
+/// [`IkError::BadOption`].
+pub fn newton_raphson_screws(
+    screws: &Matrix6xX<f64>,
+    home: &Matrix4<f64>,
+    target: &Matrix4<f64>,
+    theta0: &DVector<f64>,
+    options: &IkOptions,
+) -> Result<IkRun, IkError> {
+    options.check()?;
+    check_finite("the screw axes", screws.iter())?;
+    check_finite("the initial guess θ₀", theta0.iter())?;
+    if theta0.len() != screws.ncols() {
+        return Err(IkError::Dimension(format!(
+            "{} screw axes but {} joint values in θ₀",
+            screws.ncols(),
+            theta0.len()
+        )));
+    }
+    if screws.ncols() > MAX_JACOBIAN_DIM {
+        return Err(IkError::Dimension(format!(
+            "at most {MAX_JACOBIAN_DIM} joints, got {}",
+            screws.ncols()
+        )));
+    }
+    let home = checked_transform(home, "the home pose M")?;
+    let target = checked_transform(target, "the target")?;
+    let chain = Chain {
+        frame: options.frame,
+        screws,
+        home: &home,
+    };
+    Ok(run(&chain, &target, theta0, options, &Update::Newton))
+}
+
+fn robot_chain(robot: &Robot, frame: ErrorFrame) -> Chain<'_> {
+    Chain {
+        frame,
+        screws: match frame {
+            ErrorFrame::Body => robot.body_screws(),
+            ErrorFrame::Space => robot.space_screws(),
+        },
+        home: robot.home(),
+    }
+}
+
+/// Newton–Raphson inverse kinematics of a robot from `θ₀` (Modern Robotics §6.2): in the body
+/// frame `V_b = log(T_sb⁻¹ T_sd)`, `θ ← θ + J_b⁺ V_b`; in the space frame `V_s = Ad_{T_sb} V_b`,
+/// `θ ← θ + J_s⁺ V_s` ([`IkOptions::frame`]); `J⁺` is [`pseudo_inverse`] with
+/// [`IkOptions::rcond`]. Stops when `‖ω‖ ≤ ε_ω` and `‖v‖ ≤ ε_v`, after
+/// [`IkOptions::max_iterations`] steps, when a step is negligible ([`StopReason::Stalled`]) or a
+/// value is not finite. Joint limits are ignored (see [`damped_least_squares`]). Every iterate is
+/// returned.
+///
+/// # Errors
+/// [`IkError::Robot`] for a bad `θ₀`, [`IkError::NotTransform`] / [`IkError::NonFinite`] for a bad
+/// target, [`IkError::BadOption`].
+///
+/// ```
+/// use nalgebra::{DVector, Matrix4, Vector3};
+/// use rbot_core::ik::{newton_raphson, IkOptions};
+/// use rbot_core::kinematics::fk_space;
+/// use rbot_core::robot::{JointKind, Robot};
+/// // Modern Robotics Example 6.1: a 2R arm with unit links, the tool at (2, 0, 0) at home.
+/// let mut m = Matrix4::identity();
+/// m[(0, 3)] = 2.0;
+/// let arm = Robot::from_axes("2R", &[
+///     (JointKind::Revolute, Vector3::z(), Vector3::zeros()),
+///     (JointKind::Revolute, Vector3::z(), Vector3::x()),
+/// ], m).unwrap();
+/// let target = fk_space(&arm, &DVector::from_vec(vec![0.5, 1.5])).unwrap();
+/// let run = newton_raphson(&arm, &target, &DVector::from_vec(vec![0.0, 0.6]), &IkOptions::default()).unwrap();
+/// assert!(run.converged);
+/// assert!((&run.theta - DVector::from_vec(vec![0.5, 1.5])).norm() < 1e-6);
+/// ```
+pub fn newton_raphson(
+    robot: &Robot,
+    target: &Matrix4<f64>,
+    theta0: &DVector<f64>,
+    options: &IkOptions,
+) -> Result<IkRun, IkError> {
+    options.check()?;
+    robot.check_configuration(theta0)?;
+    let target = checked_transform(target, "the target")?;
+    Ok(run(
+        &robot_chain(robot, options.frame),
+        &target,
+        theta0,
+        options,
+        &Update::Newton,
+    ))
+}
+
+/// Damped least squares with joint limits: from `θ₀`, repeatedly
+///
+/// ```text
+/// Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ V,    Δθ ← Δθ · min(1, s_max/‖Δθ‖),    θ ← clamp(θ + Δθ, limits),
+/// ```
+///
+/// with the error twist `V` and Jacobian `J` in [`IkOptions::frame`] (as in [`newton_raphson`]).
+/// The damping keeps steps bounded near singularities (where Newton–Raphson's `J⁺` explodes) at the
+/// cost of slower, linear convergence; the step limit `s_max` and the clamping are optional
+/// ([`DlsOptions`]). The stopping rules are those of [`newton_raphson`]; a run pressed against a
+/// limit stops as [`StopReason::Stalled`].
+///
+/// # Errors
+/// As [`newton_raphson`], and [`IkError::BadOption`] for `λ ≤ 0` or a bad step limit.
+pub fn damped_least_squares(
+    robot: &Robot,
+    target: &Matrix4<f64>,
+    theta0: &DVector<f64>,
+    options: &IkOptions,
+    dls: &DlsOptions,
+) -> Result<IkRun, IkError> {
+    options.check()?;
+    dls.check()?;
+    robot.check_configuration(theta0)?;
+    let target = checked_transform(target, "the target")?;
+    Ok(run(
+        &robot_chain(robot, options.frame),
+        &target,
+        theta0,
+        options,
+        &Update::Dls(*dls, robot),
+    ))
+}
+
+/// The numerical method used by [`solve_with_restarts`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum IkMethod {
+    /// [`newton_raphson`].
+    NewtonRaphson,
+    /// [`damped_least_squares`] with these options.
+    DampedLeastSquares(DlsOptions),
+}
+
+/// How [`solve_with_restarts`] restarts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RestartOptions {
+    /// Random starts tried after `θ₀` (at most [`MAX_RESTARTS`]).
+    pub restarts: usize,
+    /// Seed of the deterministic generator of the starts (SplitMix64).
+    pub seed: u64,
+    /// Accept only solutions within the joint limits (after revolute joints are shifted by whole
+    /// turns into their limits where possible).
+    pub within_limits: bool,
+}
+
+impl Default for RestartOptions {
+    /// 20 restarts, seed 1, limits respected.
+    fn default() -> Self {
+        Self {
+            restarts: 20,
+            seed: 1,
+            within_limits: true,
+        }
+    }
+}
+
+/// A summary of one attempt of [`solve_with_restarts`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Attempt {
+    /// Where it started.
+    pub start: DVector<f64>,
+    /// Why it stopped.
+    pub stop: StopReason,
+    /// Steps taken.
+    pub iterations: usize,
+    /// Final `‖ω‖`.
+    pub error_angular: f64,
+    /// Final `‖v‖`.
+    pub error_linear: f64,
+    /// Whether its result was accepted (converged, and within limits if asked).
+    pub accepted: bool,
+}
+
+/// The result of [`solve_with_restarts`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct RestartResult {
+    /// The accepted joint values (revolute joints wrapped, see [`normalize_angles`]), or `None` when
+    /// no attempt succeeded.
+    pub solution: Option<DVector<f64>>,
+    /// The accepted run, or else the run that ended closest to the target (smallest `‖ω‖ + ‖v‖`).
+    pub best: IkRun,
+    /// Every attempt in order: `θ₀` first, then the random starts.
+    pub attempts: Vec<Attempt>,
+}
+
+/// `θ` with every revolute joint shifted by a whole number of turns: into its limits `[lo, hi]` when
+/// some shift lands there (the smallest such value, `lo + (θ − lo) mod 2π`), else to `(−π, π]`.
+/// Prismatic joints are unchanged. The tool pose is the same.
+pub fn normalize_angles(robot: &Robot, theta: &DVector<f64>) -> DVector<f64> {
+    let tau = std::f64::consts::TAU;
+    DVector::from_iterator(
+        theta.len(),
+        theta.iter().enumerate().map(|(i, &x)| {
+            let Some(joint) = robot.joints().get(i) else {
+                return x;
+            };
+            if joint.kind != JointKind::Revolute {
+                return x;
+            }
+            match joint.limits {
+                Some((lo, hi)) => {
+                    let shifted = lo + (x - lo).rem_euclid(tau);
+                    if shifted <= hi {
+                        shifted
+                    } else if (lo..=hi).contains(&x) {
+                        x
+                    } else {
+                        wrap_to_pi(x)
+                    }
+                }
+                None => wrap_to_pi(x),
+            }
+        }),
+    )
+}
+
+/// Numerical inverse kinematics with restarts: runs `method` from `θ₀`, then from up to
+/// `restarts.restarts` random configurations drawn uniformly in each joint's
+/// [`Robot::slider_range`] by a SplitMix64 generator seeded with `restarts.seed` (so the same call
+/// always gives the same result), and stops at the first run that converges (within the limits when
+/// [`RestartOptions::within_limits`]). Total work is bounded by
+/// `(restarts + 1) · max_iterations` steps.
+///
+/// # Errors
+/// As [`newton_raphson`] / [`damped_least_squares`], and [`IkError::BadOption`] for more than
+/// [`MAX_RESTARTS`] restarts.
+pub fn solve_with_restarts(
+    robot: &Robot,
+    target: &Matrix4<f64>,
+    theta0: &DVector<f64>,
+    options: &IkOptions,
+    method: &IkMethod,
+    restarts: &RestartOptions,
+) -> Result<RestartResult, IkError> {
+    if restarts.restarts > MAX_RESTARTS {
+        return Err(IkError::BadOption(format!(
+            "at most {MAX_RESTARTS} restarts, got {}",
+            restarts.restarts
+        )));
+    }
+    let solve = |start: &DVector<f64>| match method {
+        IkMethod::NewtonRaphson => newton_raphson(robot, target, start, options),
+        IkMethod::DampedLeastSquares(dls) => {
+            damped_least_squares(robot, target, start, options, dls)
+        }
+    };
+    let mut rng = SplitMix64::new(restarts.seed);
+    let mut attempts = Vec::new();
+    let mut best: Option<(f64, IkRun)> = None;
+    let mut start = theta0.clone();
+    for attempt in 0..=restarts.restarts {
+        if attempt > 0 {
+            start = DVector::from_iterator(
+                robot.dof(),
+                (0..robot.dof()).map(|i| {
+                    let (lo, hi) = robot.slider_range(i);
+                    lo + (hi - lo) * rng.unit()
+                }),
+            );
+        }
+        let run = solve(&start)?;
+        let solution = normalize_angles(robot, &run.theta);
+        let accepted = run.converged && (!restarts.within_limits || robot.within_limits(&solution));
+        let (ew, ev) = run.last().map_or((f64::INFINITY, f64::INFINITY), |it| {
+            (it.error_angular, it.error_linear)
+        });
+        attempts.push(Attempt {
+            start: start.clone(),
+            stop: run.stop,
+            iterations: run.iterations(),
+            error_angular: ew,
+            error_linear: ev,
+            accepted,
+        });
+        if accepted {
+            return Ok(RestartResult {
+                solution: Some(solution),
+                best: run,
+                attempts,
+            });
+        }
+        let score = ew + ev;
+        if best.as_ref().is_none_or(|(s, _)| score < *s) {
+            best = Some((score, run));
+        }
+    }
+    let Some((_, best)) = best else {
+        return Err(IkError::BadOption("no attempt was made".to_owned()));
+    };
+    Ok(RestartResult {
+        solution: None,
+        best,
+        attempts,
+    })
 }

@@ -14,7 +14,7 @@
 
 use nalgebra::{DVector, Matrix3, Matrix4, Matrix6, Matrix6xX, Vector3, Vector6};
 
-use crate::{kinematics, screw, se3, so3};
+use crate::{ik, kinematics, screw, se3, so3};
 
 /// `R⁻¹ = Rᵀ` for a rotation.
 #[doc(alias = "RotInv")]
@@ -214,6 +214,100 @@ pub fn jacobian_body(blist: &Matrix6xX<f64>, thetalist: &DVector<f64>) -> Matrix
 #[doc(alias = "JacobianSpace")]
 pub fn jacobian_space(slist: &Matrix6xX<f64>, thetalist: &DVector<f64>) -> Matrix6xX<f64> {
     kinematics::space_jacobian(slist, thetalist)
+}
+
+/// Inverse kinematics in the body frame by Newton–Raphson (MR's `IKinBody`): from `θ₀`, repeat
+/// `V_b = log(T_sb(θ)⁻¹ T)`, `θ ← θ + J_b(θ)⁺ V_b` (with `T_sb(θ) = M e^{[B₁]θ₁}⋯e^{[Bₙ]θₙ}`) until
+/// `‖ω_b‖ ≤ eomg` and `‖v_b‖ ≤ ev`, at most 20 iterations as in the book. Returns the last `θ` and
+/// whether the tolerances were met. ([`crate::ik::newton_raphson_screws`] with
+/// [`crate::ik::ErrorFrame::Body`]; the pseudo-inverse drops singular values below `10⁻¹⁵ σ_max`, as
+/// numpy's `pinv` does.)
+///
+/// Unlike the book's code this never panics: a `θ₀` of the wrong length, non-finite input or a `T`
+/// or `M` far from SE(3) gives `(θ₀, false)`.
+///
+/// ```
+/// use nalgebra::{DVector, Matrix4, Matrix6xX};
+/// // The Modern Robotics library's IKinBody example.
+/// let blist = Matrix6xX::from_column_slice(&[
+///     0.0, 0.0, -1.0, 2.0, 0.0, 0.0, //
+///     0.0, 0.0, 0.0, 0.0, 1.0, 0.0, //
+///     0.0, 0.0, 1.0, 0.0, 0.0, 0.1,
+/// ]);
+/// let m = Matrix4::new(-1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 6.0, 0.0, 0.0, -1.0, 2.0, 0.0, 0.0, 0.0, 1.0);
+/// let t = Matrix4::new(0.0, 1.0, 0.0, -5.0, 1.0, 0.0, 0.0, 4.0, 0.0, 0.0, -1.0, 1.6858, 0.0, 0.0, 0.0, 1.0);
+/// let (theta, ok) = rbot_core::mr::ikin_body(&blist, &m, &t, &DVector::from_vec(vec![1.5, 2.5, 3.0]), 0.01, 0.001);
+/// assert!(ok);
+/// assert!((theta - DVector::from_vec(vec![1.57073819, 2.999667, 3.14153913])).norm() < 1e-6);
+/// ```
+#[doc(alias = "IKinBody")]
+pub fn ikin_body(
+    blist: &Matrix6xX<f64>,
+    m: &Matrix4<f64>,
+    t: &Matrix4<f64>,
+    thetalist0: &DVector<f64>,
+    eomg: f64,
+    ev: f64,
+) -> (DVector<f64>, bool) {
+    ikin(ik::ErrorFrame::Body, blist, m, t, thetalist0, eomg, ev)
+}
+
+/// Inverse kinematics in the space frame by Newton–Raphson (MR's `IKinSpace`): from `θ₀`, repeat
+/// `V_s = Ad_{T_sb(θ)} log(T_sb(θ)⁻¹ T)`, `θ ← θ + J_s(θ)⁺ V_s` (with
+/// `T_sb(θ) = e^{[S₁]θ₁}⋯e^{[Sₙ]θₙ} M`) until `‖ω_s‖ ≤ eomg` and `‖v_s‖ ≤ ev`, at most 20
+/// iterations. Returns the last `θ` and whether the tolerances were met; never panics (see
+/// [`ikin_body`]).
+///
+/// ```
+/// use nalgebra::{DVector, Matrix4, Matrix6xX};
+/// // The Modern Robotics library's IKinSpace example.
+/// let slist = Matrix6xX::from_column_slice(&[
+///     0.0, 0.0, 1.0, 4.0, 0.0, 0.0, //
+///     0.0, 0.0, 0.0, 0.0, 1.0, 0.0, //
+///     0.0, 0.0, -1.0, -6.0, 0.0, -0.1,
+/// ]);
+/// let m = Matrix4::new(-1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 6.0, 0.0, 0.0, -1.0, 2.0, 0.0, 0.0, 0.0, 1.0);
+/// let t = Matrix4::new(0.0, 1.0, 0.0, -5.0, 1.0, 0.0, 0.0, 4.0, 0.0, 0.0, -1.0, 1.6858, 0.0, 0.0, 0.0, 1.0);
+/// let (theta, ok) = rbot_core::mr::ikin_space(&slist, &m, &t, &DVector::from_vec(vec![1.5, 2.5, 3.0]), 0.01, 0.001);
+/// assert!(ok);
+/// assert!((theta - DVector::from_vec(vec![1.57073783, 2.99966384, 3.1415342])).norm() < 1e-6);
+/// ```
+#[doc(alias = "IKinSpace")]
+pub fn ikin_space(
+    slist: &Matrix6xX<f64>,
+    m: &Matrix4<f64>,
+    t: &Matrix4<f64>,
+    thetalist0: &DVector<f64>,
+    eomg: f64,
+    ev: f64,
+) -> (DVector<f64>, bool) {
+    ikin(ik::ErrorFrame::Space, slist, m, t, thetalist0, eomg, ev)
+}
+
+/// The book's iteration limit of `IKinBody` and `IKinSpace`.
+const IKIN_MAX_ITERATIONS: usize = 20;
+
+fn ikin(
+    frame: ik::ErrorFrame,
+    screws: &Matrix6xX<f64>,
+    m: &Matrix4<f64>,
+    t: &Matrix4<f64>,
+    thetalist0: &DVector<f64>,
+    eomg: f64,
+    ev: f64,
+) -> (DVector<f64>, bool) {
+    let options = ik::IkOptions {
+        eomg,
+        ev,
+        max_iterations: IKIN_MAX_ITERATIONS,
+        frame,
+        rcond: 1e-15,
+        stall_step: 0.0,
+    };
+    match ik::newton_raphson_screws(screws, m, t, thetalist0, &options) {
+        Ok(run) => (run.theta, run.converged),
+        Err(_) => (thetalist0.clone(), false),
+    }
 }
 
 #[cfg(test)]
