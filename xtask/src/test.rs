@@ -225,9 +225,9 @@ fn count_passed(output: &str) -> usize {
 /// The browser test binaries of rbot_core that must each run tests: the unit tests, and the known
 /// values and seeded samples of the planar, rigid-body, planning and robot (presets, URDF) modules
 /// (`known_values`, `sampled_properties`, `known_rigid`, `sampled_rigid`, `known_planning`,
-/// `sampled_planning`, `robots_known`, `sampled_robots`); the proptest files are native only and
-/// empty on wasm.
-const BROWSER_TEST_BINARIES: usize = 9;
+/// `sampled_planning`, `robots_known`, `sampled_robots`) and the inverse kinematics' seeded samples
+/// (`sampled_ik`); the proptest files are native only and empty on wasm.
+const BROWSER_TEST_BINARIES: usize = 10;
 
 fn browser_unit_tests() -> Result<String, String> {
     let mut c = cmd("wasm-pack");
