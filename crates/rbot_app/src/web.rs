@@ -138,6 +138,7 @@ impl WebHandle {
                         rbot_scene::view3d::install(render_state);
                     }
                     ctx_cell.replace(Some(cc.egui_ctx.clone()));
+                    install_file_picker(&cc.egui_ctx);
                     let on_change_cell = Rc::clone(&query_cell);
                     let app = RbotApp::new(
                         &cc.egui_ctx,
@@ -267,4 +268,62 @@ fn replace_url_query(query: &str) {
     history
         .replace_state_with_url(&JsValue::NULL, "", Some(&url))
         .ok();
+}
+
+/// Gives the lessons a file dialog: a hidden `<input type=file>` is created and clicked on request
+/// (within the user's click, which browsers require), and the chosen file is read asynchronously
+/// into the context's [`rbot_lessons::files::FileInbox`] — files over
+/// [`rbot_lessons::files::MAX_FILE_BYTES`] are refused before reading.
+fn install_file_picker(ctx: &egui::Context) {
+    let ctx_for_handler = ctx.clone();
+    let handler: rbot_lessons::files::PickHandler = Arc::new(move |accept: &'static str| {
+        open_file_dialog(&ctx_for_handler, accept);
+    });
+    rbot_lessons::files::set_pick_handler(ctx, handler);
+}
+
+fn open_file_dialog(ctx: &egui::Context, accept: &str) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let Ok(input) = document.create_element("input").and_then(|e| {
+        e.dyn_into::<web_sys::HtmlInputElement>()
+            .map_err(Into::into)
+    }) else {
+        return;
+    };
+    input.set_type("file");
+    input.set_accept(accept);
+    let ctx = ctx.clone();
+    let picked = input.clone();
+    let on_change = Closure::once(move || {
+        let Some(file) = picked.files().and_then(|f| f.get(0)) else {
+            return;
+        };
+        let name = file.name();
+        let inbox = rbot_lessons::files::FileInbox::global(&ctx);
+        let limit = rbot_lessons::files::MAX_FILE_BYTES;
+        if file.size() > limit as f64 {
+            inbox.push((
+                name,
+                Err(format!(
+                    "the file has {} bytes; the limit is {limit} (5 MB)",
+                    file.size()
+                )),
+            ));
+            ctx.request_repaint();
+            return;
+        }
+        wasm_bindgen_futures::spawn_local(async move {
+            let bytes = wasm_bindgen_futures::JsFuture::from(file.array_buffer())
+                .await
+                .map(|buffer| js_sys::Uint8Array::new(&buffer).to_vec())
+                .map_err(|e| format!("the browser could not read it ({e:?})"));
+            inbox.push((name, rbot_lessons::files::bounded(bytes)));
+            ctx.request_repaint();
+        });
+    });
+    input.set_onchange(Some(on_change.as_ref().unchecked_ref()));
+    on_change.forget();
+    input.click();
 }

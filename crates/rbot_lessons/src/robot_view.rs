@@ -404,7 +404,7 @@ pub fn draw_robot(scene: &mut Scene3d, robot: &Robot, state: &ChainState, style:
         match joint.kind {
             JointKind::Revolute => scene.cylinder(p - axis * r * 1.4, p + axis * r * 1.4, r, color),
             JointKind::Prismatic => {
-                scene.cuboid(Affine3A::from_translation(p), Vec3::splat(r * 0.9), color)
+                scene.cuboid(Affine3A::from_translation(p), Vec3::splat(r * 0.9), color);
             }
         }
         if style.axes && !ghost {

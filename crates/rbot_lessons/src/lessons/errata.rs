@@ -62,6 +62,10 @@ struct Instance {
 }
 
 impl Instance {
+    #[allow(
+        clippy::too_many_lines,
+        reason = "one draw per input of every check, in a fixed order (the seed must keep its meaning)"
+    )]
     fn draw(rng: &mut SplitMix64) -> Self {
         let vec = |rng: &mut SplitMix64, scale: f64| {
             Vector3::new(

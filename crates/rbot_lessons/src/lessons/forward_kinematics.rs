@@ -18,7 +18,7 @@ use rbot_scene::palette::Palette;
 use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle, Viewport3d};
 
 use crate::exercise::{ExerciseState, Feedback, list_exercise_ui, parse_numbers};
-use crate::files::FileInbox;
+use crate::files::{self, FileInbox};
 use crate::layout::{self, SidePanel};
 use crate::robot_view::{self, RobotSource, RobotStyle};
 use crate::space::{self, SEED_KEY, SplitMix64, matrix_grid, vector_text};
@@ -198,7 +198,6 @@ pub struct ForwardKinematics {
     urdf_text: String,
     urdf_status: Option<(Notice, String)>,
     hovered_joint: Option<usize>,
-    inbox: FileInbox,
     seed: u64,
     exercise: ExerciseState,
 }
@@ -220,7 +219,6 @@ impl Default for ForwardKinematics {
             urdf_text: String::new(),
             urdf_status: None,
             hovered_joint: None,
-            inbox: FileInbox::default(),
             seed: DEFAULT_SEED,
             exercise: ExerciseState::default(),
         }
@@ -356,8 +354,9 @@ impl ForwardKinematics {
     }
 
     fn handle_dropped_files(&mut self, ui: &Ui) {
-        self.inbox.collect_dropped(ui.ctx());
-        if let Some((name, bytes)) = self.inbox.take() {
+        let inbox = FileInbox::global(ui.ctx());
+        inbox.collect_dropped(ui.ctx());
+        if let Some((name, bytes)) = inbox.take() {
             match bytes.map(String::from_utf8) {
                 Ok(Ok(text)) => self.load_urdf(&text, &name),
                 Ok(Err(_)) => {
@@ -376,11 +375,6 @@ impl ForwardKinematics {
                 }
             }
         }
-    }
-
-    /// Where dropped files arrive (tests push files into it).
-    pub fn inbox(&self) -> &FileInbox {
-        &self.inbox
     }
 
     fn intro_ui(ui: &mut Ui) {
@@ -429,6 +423,9 @@ impl ForwardKinematics {
                     .desired_width(f32::INFINITY)
                     .hint_text("<robot name=\"…\"> … </robot>"),
             );
+            if files::picker_available(ui.ctx()) && ui.button("Open a URDF file…").clicked() {
+                files::request_pick(ui.ctx(), ".urdf,.xml");
+            }
             if ui.button("Load the pasted URDF").clicked() {
                 let text = std::mem::take(&mut self.urdf_text);
                 self.load_urdf(&text, "the pasted text");
