@@ -533,15 +533,18 @@ impl Robot {
         Ok(())
     }
 
-    /// Whether every joint is within its limits (unlimited joints always are).
+    /// Whether `θ` has one value per joint and every joint is within its limits (unlimited joints
+    /// always are).
     pub fn within_limits(&self, theta: &DVector<f64>) -> bool {
-        self.joints
-            .iter()
-            .zip(theta.iter())
-            .all(|(j, &x)| match j.limits {
-                Some((lo, hi)) => (lo..=hi).contains(&x),
-                None => true,
-            })
+        theta.len() == self.dof()
+            && self
+                .joints
+                .iter()
+                .zip(theta.iter())
+                .all(|(j, &x)| match j.limits {
+                    Some((lo, hi)) => (lo..=hi).contains(&x),
+                    None => true,
+                })
     }
 
     /// `θ` with every limited joint clamped into `[lower, upper]`.
@@ -559,11 +562,15 @@ impl Robot {
 
     /// The limits of joint `i` used for sliders and random samples: the joint's own limits, or
     /// `[−π, π]` for an unlimited revolute joint and `[−1, 1]` m for an unlimited prismatic one.
+    ///
+    /// A joint index past the last joint gets `[−π, π]`.
     pub fn slider_range(&self, i: usize) -> (f64, f64) {
-        let joint = &self.joints[i];
-        joint.limits.unwrap_or(match joint.kind {
-            JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
-            JointKind::Prismatic => (-1.0, 1.0),
+        let pi = std::f64::consts::PI;
+        self.joints.get(i).map_or((-pi, pi), |joint| {
+            joint.limits.unwrap_or(match joint.kind {
+                JointKind::Revolute => (-pi, pi),
+                JointKind::Prismatic => (-1.0, 1.0),
+            })
         })
     }
 }

@@ -110,7 +110,7 @@ fn preset_ids_are_the_url_slugs() {
         // capsule per link.
         let column = usize::from(robot.joints()[0].point.norm() > 0.03);
         assert!(
-            robot.visuals().len() >= robot.dof() + 1
+            robot.visuals().len() > robot.dof()
                 && robot.visuals().len() <= robot.dof() + 1 + column,
             "skeleton of {}",
             preset.id()
