@@ -275,3 +275,73 @@ test("graph_search: running the search to the end in the browser draws the plan 
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test("forward_kinematics: dragging a joint slider moves the robot, and a URDF file opens through the file dialog", async () => {
+  const { page, context, problems } = await open(browser, `${base}/index.html?lesson=forward_kinematics`);
+  await waitForApp(page);
+  const canvas = page.locator("#rbot-canvas");
+  const before = await waitForDrawn(canvas);
+  await saveArtifact("forward_kinematics-before.png", before);
+  const widgets = await inspect(page);
+  let all = await widgets();
+  const views = all.filter((w) => w.role === "Canvas");
+  assert.ok(views.length >= 1, "the lesson has a 3D view");
+  const stats = pixelStats(crop(before, views[0]));
+  assert.ok(stats.colours >= 24 && stats.nonBackground > 0.02, `the 3D view shows the robot: ${JSON.stringify(stats)}`);
+  const position = findWidget(all, "Label", "tool position p").value;
+
+  // Drag the base joint's slider to the left.
+  const slider = findWidget(all, "Slider", "θ1 (shoulder_pan)");
+  const box = await canvas.boundingBox();
+  const y = box.y + slider.y + slider.h / 2;
+  await page.mouse.move(box.x + slider.x + slider.w * 0.58, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + slider.x + slider.w * 0.2, y, { steps: 12 });
+  await page.mouse.up();
+  let q;
+  for (let i = 0; i < 60 && !q; i++) {
+    q = new URL(page.url()).searchParams.get("q");
+    if (!q) await new Promise((ok) => setTimeout(ok, 100));
+  }
+  assert.ok(q, `the joint values are in the address bar: ${page.url()}`);
+  all = await widgets();
+  assert.notEqual(findWidget(all, "Label", "tool position p").value, position, "the tool moved");
+  const after = await canvas.screenshot();
+  await saveArtifact("forward_kinematics-after.png", after);
+  assert.ok(pixelDiff(crop(before, views[0]), crop(after, views[0])) > 1000, "the robot is drawn in its new pose");
+
+  // Open the file dialog and choose the bundled Stanford arm's URDF file.
+  const header = findWidget(all, "DisclosureTriangle", "Load a URDF file");
+  await page.mouse.click(box.x + header.x + header.w / 2, box.y + header.y + header.h / 2);
+  // The section opens with an animation: wait until the button is there and has stopped moving.
+  let openButton;
+  let previousY;
+  for (let i = 0; i < 50; i++) {
+    openButton = (await widgets()).find((w) => w.role === "Button" && w.label === "Open a URDF file…");
+    if (openButton && openButton.y === previousY) break;
+    previousY = openButton?.y;
+    await new Promise((ok) => setTimeout(ok, 150));
+  }
+  assert.ok(openButton, "the web app offers a file dialog");
+  const chooserOpened = page.waitForEvent("filechooser");
+  // Hover first and give the app a moment (and Playwright's file-chooser interception a round trip)
+  // before pressing, as a person would.
+  const bx = box.x + openButton.x + openButton.w / 2;
+  const by = box.y + openButton.y + openButton.h / 2;
+  await page.mouse.move(bx, by);
+  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 300)));
+  await page.mouse.down();
+  await page.mouse.up();
+  const chooser = await chooserOpened;
+  await chooser.setFiles(new URL("../../assets/robots/stanford.urdf", import.meta.url).pathname);
+  let loaded;
+  for (let i = 0; i < 60 && !loaded; i++) {
+    loaded = (await widgets()).find((w) => w.role === "Label" && (w.value ?? "").startsWith("Loaded "));
+    if (!loaded) await new Promise((ok) => setTimeout(ok, 100));
+  }
+  assert.ok(loaded, "the chosen file was read and loaded");
+  assert.match(loaded.value, /from stanford\.urdf: 6 joints \(RRPRRR\)/);
+  assert.equal(new URL(page.url()).searchParams.get("robot"), "urdf", "the link says a file was loaded");
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -294,9 +294,15 @@ fn open_file_dialog(ctx: &egui::Context, accept: &str) {
     };
     input.set_type("file");
     input.set_accept(accept);
+    // Attached (but invisible) so that every browser opens the dialog for it.
+    let _ = input.style().set_property("display", "none");
+    if let Some(body) = document.body() {
+        let _ = body.append_child(&input);
+    }
     let ctx = ctx.clone();
     let picked = input.clone();
     let on_change = Closure::once(move || {
+        picked.remove();
         let Some(file) = picked.files().and_then(|f| f.get(0)) else {
             return;
         };
