@@ -16,6 +16,7 @@ use crate::lessons::rodrigues::Rodrigues;
 use crate::lessons::rotation_composition::RotationComposition;
 use crate::lessons::sampling_planners::SamplingPlanners;
 use crate::lessons::screws_and_twists::ScrewsAndTwists;
+use crate::lessons::urdf_viewer::UrdfViewer;
 
 /// A fresh instance of every lesson, in index order (grouped by chapter in the app).
 pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
@@ -33,6 +34,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         // Chapter 4: forward kinematics, then velocities and singularities.
         Box::<ForwardKinematics>::default(),
         Box::<ManipulabilityPlanar>::default(),
+        Box::<UrdfViewer>::default(),
         // Chapter 6.
         Box::<ConfigurationSpace>::default(),
         Box::<GraphSearch>::default(),

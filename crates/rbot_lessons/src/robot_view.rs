@@ -234,7 +234,11 @@ pub fn joint_sliders(
                 let (lo, hi) = robot.slider_range(i);
                 let (lo_s, hi_s) = (display_value(robot, i, lo), display_value(robot, i, hi));
                 let mut shown = display_value(robot, i, theta[i]);
+                // `Edits`: only what the student enters is clamped (and rounded to the decimals
+                // shown); the default would round every value set by a button, a link or an
+                // animation to 0.1° on the next frame.
                 let slider = Slider::new(&mut shown, lo_s..=hi_s)
+                    .clamping(egui::SliderClamping::Edits)
                     .suffix(display_unit(robot, i))
                     .fixed_decimals(match joint.kind {
                         JointKind::Revolute => 1,

@@ -14,3 +14,4 @@ pub mod rodrigues;
 pub mod rotation_composition;
 pub mod sampling_planners;
 pub mod screws_and_twists;
+pub mod urdf_viewer;
