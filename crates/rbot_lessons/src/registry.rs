@@ -9,6 +9,7 @@ use crate::lessons::euler_angles::EulerAngles;
 use crate::lessons::forward_kinematics::ForwardKinematics;
 use crate::lessons::graph_search::GraphSearch;
 use crate::lessons::homogeneous_transforms::HomogeneousTransforms;
+use crate::lessons::manipulability_3d::Manipulability3d;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
 use crate::lessons::mobility::Mobility;
 use crate::lessons::rigid_body_velocity::RigidBodyVelocity;
@@ -34,6 +35,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         // Chapter 4: forward kinematics, then velocities and singularities.
         Box::<ForwardKinematics>::default(),
         Box::<ManipulabilityPlanar>::default(),
+        Box::<Manipulability3d>::default(),
         Box::<UrdfViewer>::default(),
         // Chapter 6.
         Box::<ConfigurationSpace>::default(),
