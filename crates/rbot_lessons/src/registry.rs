@@ -12,6 +12,7 @@ use crate::lessons::homogeneous_transforms::HomogeneousTransforms;
 use crate::lessons::manipulability_3d::Manipulability3d;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
 use crate::lessons::mobility::Mobility;
+use crate::lessons::paden_kahan::PadenKahan;
 use crate::lessons::rigid_body_velocity::RigidBodyVelocity;
 use crate::lessons::rodrigues::Rodrigues;
 use crate::lessons::rotation_composition::RotationComposition;
@@ -36,6 +37,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         Box::<ForwardKinematics>::default(),
         Box::<ManipulabilityPlanar>::default(),
         Box::<Manipulability3d>::default(),
+        Box::<PadenKahan>::default(),
         Box::<UrdfViewer>::default(),
         // Chapter 6.
         Box::<ConfigurationSpace>::default(),

@@ -10,6 +10,7 @@ pub mod homogeneous_transforms;
 pub mod manipulability_3d;
 pub mod manipulability_planar;
 pub mod mobility;
+pub mod paden_kahan;
 pub mod rigid_body_velocity;
 pub mod rodrigues;
 pub mod rotation_composition;
