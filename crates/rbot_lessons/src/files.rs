@@ -11,8 +11,8 @@
 
 use std::sync::{Arc, Mutex};
 
-/// The largest file a lesson reads, bytes (5 MB).
-pub const MAX_FILE_BYTES: usize = 5 * 1024 * 1024;
+/// The largest file a lesson reads, bytes (5 MB, the same bound as [`rbot_core::urdf::MAX_URDF_BYTES`]).
+pub const MAX_FILE_BYTES: usize = rbot_core::urdf::MAX_URDF_BYTES;
 
 /// A file that was read (or failed to read): its name and its bytes or the reason.
 pub type ReadFile = (String, Result<Vec<u8>, String>);
@@ -99,10 +99,11 @@ impl FileInbox {
         });
     }
 
-    /// Adds a read file (also how tests deliver one).
+    /// Adds a read file (also how tests deliver one); more than [`MAX_FILE_BYTES`] becomes an error.
     pub fn push(&self, file: ReadFile) {
+        let (name, bytes) = file;
         if let Ok(mut q) = self.0.lock() {
-            q.push(file);
+            q.push((name, bounded(bytes)));
         }
     }
 

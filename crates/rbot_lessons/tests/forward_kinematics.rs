@@ -39,8 +39,11 @@ fn a_joint_slider_moves_the_tool_and_both_forms_agree() {
     let after = shown(&h, "tool position p");
     assert_ne!(before, after, "turning the base moves the tool");
     assert_eq!(after, tool_position(h.state()));
-    let gap: f64 = shown(&h, "‖T_space − T_body‖").parse().expect("a number");
-    assert!(gap < 1e-12, "{gap}");
+    assert_eq!(
+        shown(&h, "‖T_space − T_body‖"),
+        "< 1e-12 (equal up to rounding)",
+        "the space and body forms agree"
+    );
 }
 
 #[test]

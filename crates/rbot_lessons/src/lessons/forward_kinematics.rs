@@ -36,8 +36,8 @@ pub const HW8_POINT: [f64; 3] = [-2.0, 3.0, 1.0];
 /// Homework 8: the six joint angles, degrees (applied to the UR5 here: the notes do not define the
 /// class robot's geometry).
 pub const HW8_ANGLES_DEG: [f64; 6] = [-90.0, 60.0, 30.0, 45.0, 90.0, 125.0];
-/// Largest URDF text accepted from a paste or a dropped file, bytes (the parser has the same bound).
-pub const MAX_URDF_BYTES: usize = 5 * 1024 * 1024;
+/// Largest URDF text accepted from a paste or a dropped file, bytes (the parser's bound).
+pub const MAX_URDF_BYTES: usize = urdf::MAX_URDF_BYTES;
 /// Tolerance of an exercise entry (typed numbers have few decimals).
 pub const ANSWER_TOLERANCE: f64 = 0.01;
 
@@ -578,7 +578,16 @@ impl ForwardKinematics {
                     value_row(
                         ui,
                         "‖T_space − T_body‖",
-                        &crate::format::number((ts - tb).norm(), 2),
+                        &{
+                            // Rounding noise (~1e-16) would make the number flicker between
+                            // builds; below 1e-12 the forms agree to rounding.
+                            let gap = (ts - tb).norm();
+                            if gap < 1e-12 {
+                                "< 1e-12 (equal up to rounding)".to_owned()
+                            } else {
+                                crate::format::number(gap, 2)
+                            }
+                        },
                         "The two forms of the product of exponentials give the same pose (up to rounding).",
                     );
                 });
