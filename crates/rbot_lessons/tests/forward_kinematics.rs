@@ -198,3 +198,11 @@ fn bad_urls_are_reported_and_ignored() {
         "{issues:?}"
     );
 }
+
+#[test]
+fn the_readme_example_opens_without_issues() {
+    let lesson =
+        from_url::<ForwardKinematics>("robot=panda&q=0,-30,0,-120,0,90,45&form=body&step=3");
+    assert_eq!(lesson.robot().name(), Preset::Panda.robot().name());
+    assert!(lesson.robot().within_limits(lesson.theta()));
+}
