@@ -9,6 +9,7 @@ use crate::lessons::euler_angles::EulerAngles;
 use crate::lessons::forward_kinematics::ForwardKinematics;
 use crate::lessons::graph_search::GraphSearch;
 use crate::lessons::homogeneous_transforms::HomogeneousTransforms;
+use crate::lessons::inverse_kinematics::InverseKinematics;
 use crate::lessons::manipulability_3d::Manipulability3d;
 use crate::lessons::manipulability_planar::ManipulabilityPlanar;
 use crate::lessons::mobility::Mobility;
@@ -37,6 +38,7 @@ pub fn all_lessons() -> Vec<Box<dyn Lesson>> {
         Box::<ForwardKinematics>::default(),
         Box::<ManipulabilityPlanar>::default(),
         Box::<Manipulability3d>::default(),
+        Box::<InverseKinematics>::default(),
         Box::<PadenKahan>::default(),
         Box::<UrdfViewer>::default(),
         // Chapter 6.
