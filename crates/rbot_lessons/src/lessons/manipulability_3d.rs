@@ -694,8 +694,9 @@ impl Manipulability3d {
              speeds are bounded by ‖dθ/dt‖ ≤ 1, the velocities the tool can reach fill ellipsoids: one \
              for the tool point's linear velocity ṗ and one for the angular velocity ω, with the \
              singular values σ of the two 3 × n blocks of J as semi-axes. Where the columns of J stop \
-             spanning all six directions the arm is singular: an ellipsoid flattens, w = √det(J Jᵀ) \
-             is exactly 0 and κ = σ_max/σ_min is ∞.",
+             spanning all six directions the arm is singular: w = √det(J Jᵀ) is exactly 0 and \
+             κ = σ_max/σ_min is ∞. A block's ellipsoid flattens only when the lost twist is purely \
+             linear or purely angular; for the UR5 it mixes both, as the red arrows show.",
         );
     }
 
