@@ -1048,8 +1048,9 @@ impl Mobility {
                 );
                 ui.label(text);
             }
-            ui.label("Edge labels: letter(f). Red bodies do not reach the ground.");
         });
+        // On its own line: a sentence wrapped inside the row would be laid out over the legend.
+        ui.label("Edge labels: letter(f). Red bodies do not reach the ground.");
     }
 
     /// The mechanism's name, and why the criterion cannot be applied if it cannot.
