@@ -1,11 +1,13 @@
 //! `cargo xtask bench`: the measurements behind BENCHMARKS.md, printed as Markdown.
 //!
-//! - criterion benches of rbot_core (native): `planar`, `rigid` and `planning` (A* on a 1000 × 1000
-//!   grid, against the `pathfinding` crate),
-//! - the same rigid-body and planning workloads compiled to wasm (`crates/rbot_bench_wasm`, sharing
-//!   `crates/rbot_core/benches/shared/{rigid,planning}_workloads.rs`) and timed under node, once with
-//!   the bench profile (opt-level 3, like criterion) and once with the release profile the app ships
-//!   (opt-level "z"); tables of native versus wasm with the ratios,
+//! - criterion benches of rbot_core (native): `planar`, `rigid`, `planning` (A* on a 1000 × 1000
+//!   grid, against the `pathfinding` crate) and `kinematics` (FK, space Jacobian and Newton IK of
+//!   the UR5 and the Panda against the `k` crate, a lesson update, and the IK success rate on
+//!   random targets, which the bench writes to `target/criterion/kinematics/ik_success.txt`),
+//! - the same rigid-body, planning and kinematics workloads compiled to wasm
+//!   (`crates/rbot_bench_wasm`, sharing `crates/rbot_core/benches/shared/*_workloads.rs`) and
+//!   timed under node, once with the bench profile (opt-level 3, like criterion) and once with the
+//!   release profile the app ships (opt-level "z"); tables of native versus wasm with the ratios,
 //! - the release `.wasm` size, raw and gzip -9,
 //! - navigation → first rendered frame in headless Chromium, median of 5, for a 2D and a 3D lesson,
 //!   and frames per second while orbiting a 3D view (tests/e2e/first-frame.mjs).
@@ -30,6 +32,61 @@ const PLANNING_BASELINE: &str = "pathfinding_astar_1000";
 /// The C-space rebuild workload (no baseline), criterion id in the group `planning`.
 const CSPACE_WORKLOAD: &str = "cspace_256";
 
+/// One kinematics kernel: rbot_core's criterion id (also the wasm workload's name), the `k`
+/// baseline's id (native only) and the goal on the ratio rbot_core / `k` (native, same run).
+struct KinematicsKernel {
+    name: &'static str,
+    baseline: Option<&'static str>,
+    max_ratio: Option<f64>,
+}
+
+/// The kinematics kernels, criterion ids in the group `kinematics` (as in kinematics_workloads.rs
+/// and benches/kinematics.rs).
+const KINEMATICS_KERNELS: &[KinematicsKernel] = &[
+    KinematicsKernel {
+        name: "fk_ur5",
+        baseline: Some("k_fk_ur5"),
+        max_ratio: Some(0.6),
+    },
+    KinematicsKernel {
+        name: "fk_panda",
+        baseline: Some("k_fk_panda"),
+        max_ratio: Some(0.6),
+    },
+    KinematicsKernel {
+        name: "jacobian_ur5",
+        baseline: Some("k_jacobian_ur5"),
+        max_ratio: Some(0.2),
+    },
+    KinematicsKernel {
+        name: "jacobian_panda",
+        baseline: Some("k_jacobian_panda"),
+        max_ratio: Some(0.2),
+    },
+    KinematicsKernel {
+        name: "ik_ur5",
+        baseline: Some("k_ik_ur5"),
+        max_ratio: Some(0.4),
+    },
+    KinematicsKernel {
+        name: "ik_panda",
+        baseline: Some("k_ik_panda"),
+        max_ratio: Some(0.4),
+    },
+    KinematicsKernel {
+        name: "lesson_update_panda",
+        baseline: None,
+        max_ratio: None,
+    },
+];
+
+/// The goal of the lesson update in wasm (opt-level 3), in ns.
+const LESSON_UPDATE_WASM_GOAL_NS: f64 = 50_000.0;
+/// The goal on wasm (opt-level 3) / native for every kinematics kernel.
+const KINEMATICS_WASM_RATIO_GOAL: f64 = 2.0;
+/// The IK success-rate rows written by the kinematics bench, relative to the criterion folder.
+const IK_SUCCESS_FILE: &str = "kinematics/ik_success.txt";
+
 /// `cargo xtask bench [--no-criterion] [--no-site]`.
 pub fn run(args: &[String]) -> Result<(), String> {
     check_args(args, &["--no-criterion", "--no-site"], &[])?;
@@ -45,6 +102,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
             "rigid",
             "--bench",
             "planning",
+            "--bench",
+            "kinematics",
         ]);
         exec(c)?;
     }
@@ -53,6 +112,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let wasm_optz = wasm_workloads(&["--release"], "optz")?;
     print_rigid_table(&wasm_opt3, &wasm_optz)?;
     print_planning_table(&wasm_opt3, &wasm_optz)?;
+    print_kinematics_tables(&wasm_opt3, &wasm_optz)?;
     if has_flag(args, "--no-site") {
         return Ok(());
     }
@@ -246,6 +306,133 @@ fn print_planning_table(opt3: &[(String, f64)], optz: &[(String, f64)]) -> Resul
     }
 }
 
+/// ns, µs or ms with three significant digits or so.
+fn fmt_time(ns: Option<f64>) -> String {
+    match ns {
+        None => "–".to_owned(),
+        Some(v) if v < 1e3 => format!("{v:.1} ns"),
+        Some(v) if v < 1e6 => format!("{:.2} µs", v / 1e3),
+        Some(v) => format!("{:.2} ms", v / 1e6),
+    }
+}
+
+fn met(ok: Option<bool>) -> &'static str {
+    match ok {
+        Some(true) => "met",
+        Some(false) => "not met",
+        None => "–",
+    }
+}
+
+fn print_kinematics_tables(opt3: &[(String, f64)], optz: &[(String, f64)]) -> Result<(), String> {
+    let dir = criterion_dir();
+    println!(
+        "\n| kernel | ours native | k native | ratio | goal | ours wasm (opt3) | wasm/native | wasm opt-z (shipped) |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    let mut missing = Vec::new();
+    for kernel in KINEMATICS_KERNELS {
+        let native = criterion_median_ns(&dir, "kinematics", kernel.name);
+        let baseline = kernel
+            .baseline
+            .and_then(|b| criterion_median_ns(&dir, "kinematics", b));
+        if native.is_none() || (kernel.baseline.is_some() && baseline.is_none()) {
+            missing.push(kernel.name);
+        }
+        let wasm = lookup(opt3, kernel.name);
+        let wasm_ratio = match (wasm, native) {
+            (Some(w), Some(n)) if n > 0.0 => Some(w / n),
+            _ => None,
+        };
+        let goal = match kernel.max_ratio {
+            Some(max) => {
+                let ok = match (native, baseline) {
+                    (Some(a), Some(b)) if b > 0.0 => Some(a / b <= max),
+                    _ => None,
+                };
+                format!("≤ {max:.1}× k: {}", met(ok))
+            }
+            None => format!(
+                "< {} in wasm: {}",
+                fmt_time(Some(LESSON_UPDATE_WASM_GOAL_NS)),
+                met(wasm.map(|w| w < LESSON_UPDATE_WASM_GOAL_NS))
+            ),
+        };
+        println!(
+            "| {} | {} | {} | {} | {goal} | {} | {} ({}) | {} |",
+            kernel.name,
+            fmt_time(native),
+            fmt_time(baseline),
+            fmt_ratio(native, baseline),
+            fmt_time(wasm),
+            fmt_ratio(wasm, native),
+            met(wasm_ratio.map(|r| r <= KINEMATICS_WASM_RATIO_GOAL)),
+            fmt_time(lookup(optz, kernel.name)),
+        );
+    }
+    let success = std::fs::read_to_string(dir.join(IK_SUCCESS_FILE)).unwrap_or_default();
+    let rows = parse_ik_success(&success);
+    println!(
+        "\n| robot | solver | restarts | solved (verified) | mean time per target |\n|---|---|---|---|---|"
+    );
+    for r in &rows {
+        println!(
+            "| {} | {} | {} | {} / {} | {} |",
+            r.robot,
+            r.solver,
+            r.restarts,
+            r.successes,
+            r.targets,
+            fmt_time(Some(r.mean_ns)),
+        );
+    }
+    if !missing.is_empty() {
+        return Err(format!(
+            "no criterion estimates for {} in {} (run without --no-criterion)",
+            missing.join(", "),
+            dir.display()
+        ));
+    }
+    if rows.is_empty() {
+        return Err(format!(
+            "no IK success rows in {} (run without --no-criterion)",
+            dir.join(IK_SUCCESS_FILE).display()
+        ));
+    }
+    Ok(())
+}
+
+/// One row of the kinematics bench's IK success file.
+#[derive(Debug, PartialEq)]
+struct IkSuccess {
+    robot: String,
+    solver: String,
+    restarts: usize,
+    successes: usize,
+    targets: usize,
+    mean_ns: f64,
+}
+
+/// `ik_success <robot> <solver> <restarts> <successes> <targets> <mean ns>` lines.
+fn parse_ik_success(text: &str) -> Vec<IkSuccess> {
+    text.lines()
+        .filter_map(|l| {
+            let p: Vec<&str> = l.split_whitespace().collect();
+            if p.len() != 7 || p[0] != "ik_success" {
+                return None;
+            }
+            Some(IkSuccess {
+                robot: p[1].to_owned(),
+                solver: p[2].to_owned(),
+                restarts: p[3].parse().ok()?,
+                successes: p[4].parse().ok()?,
+                targets: p[5].parse().ok()?,
+                mean_ns: p[6].parse().ok()?,
+            })
+        })
+        .collect()
+}
+
 fn gzip9_len(path: &Path) -> Result<u64, String> {
     let out = Command::new("gzip")
         .args(["-9", "-c"])
@@ -260,7 +447,7 @@ fn gzip9_len(path: &Path) -> Result<u64, String> {
 
 #[cfg(test)]
 mod tests {
-    use super::{median_point_estimate, parse_wasm_output};
+    use super::{IkSuccess, fmt_time, median_point_estimate, parse_ik_success, parse_wasm_output};
 
     #[test]
     fn reads_criterion_median_and_node_lines() {
@@ -272,5 +459,25 @@ mod tests {
             parse_wasm_output(out),
             vec![("exp3".to_owned(), 46.77), ("adjoint".to_owned(), 12.5)]
         );
+    }
+
+    #[test]
+    fn reads_ik_success_rows_and_formats_times() {
+        let text = "ik_success ur5 rbot_core 20 100 100 897364\nik_success ur5 k x 1 2 3\njunk\n";
+        assert_eq!(
+            parse_ik_success(text),
+            vec![IkSuccess {
+                robot: "ur5".to_owned(),
+                solver: "rbot_core".to_owned(),
+                restarts: 20,
+                successes: 100,
+                targets: 100,
+                mean_ns: 897_364.0,
+            }]
+        );
+        assert_eq!(fmt_time(Some(212.34)), "212.3 ns");
+        assert_eq!(fmt_time(Some(24_787.0)), "24.79 µs");
+        assert_eq!(fmt_time(Some(2_842_216.0)), "2.84 ms");
+        assert_eq!(fmt_time(None), "–");
     }
 }

@@ -1,15 +1,19 @@
 //! # rbot_bench_wasm — rbot_core's benchmarks in wasm
 //!
-//! The workloads of `crates/rbot_core/benches/shared/rigid_workloads.rs` and
-//! `planning_workloads.rs` (the same files the criterion benches `rigid` and `planning` include),
-//! exported to JavaScript so that `bench.cjs` can time them under node: the rigid-body workloads
-//! first, then the planning ones. Built and run by `cargo xtask bench`; see BENCHMARKS.md.
+//! The workloads of `crates/rbot_core/benches/shared/rigid_workloads.rs`,
+//! `planning_workloads.rs` and `kinematics_workloads.rs` (the same files the criterion benches
+//! `rigid`, `planning` and `kinematics` include), exported to JavaScript so that `bench.cjs` can
+//! time them under node: the rigid-body workloads first, then the planning ones, then the
+//! kinematics ones. Built and run by `cargo xtask bench`; see BENCHMARKS.md.
 
 #[path = "../../rbot_core/benches/shared/rigid_workloads.rs"]
 mod workloads;
 
 #[path = "../../rbot_core/benches/shared/planning_workloads.rs"]
 mod planning_workloads;
+
+#[path = "../../rbot_core/benches/shared/kinematics_workloads.rs"]
+mod kinematics_workloads;
 
 use std::sync::OnceLock;
 
@@ -21,44 +25,89 @@ fn planning_inputs() -> &'static planning_workloads::PlanningInputs {
     INPUTS.get_or_init(planning_workloads::PlanningInputs::new)
 }
 
+/// The kinematics robots, configurations and IK targets, built on first use.
+fn kinematics_inputs() -> &'static kinematics_workloads::KinematicsInputs {
+    static INPUTS: OnceLock<kinematics_workloads::KinematicsInputs> = OnceLock::new();
+    INPUTS.get_or_init(kinematics_workloads::KinematicsInputs::new)
+}
+
+/// Which list workload `index` is in, and its index there.
+enum Workload {
+    Rigid(usize),
+    Planning(usize),
+    Kinematics(usize),
+    None,
+}
+
+fn workload(index: usize) -> Workload {
+    let rigid = workloads::WORKLOADS.len();
+    let planning = rigid + planning_workloads::PLANNING_WORKLOADS.len();
+    let kinematics = planning + kinematics_workloads::KINEMATICS_WORKLOADS.len();
+    if index < rigid {
+        Workload::Rigid(index)
+    } else if index < planning {
+        Workload::Planning(index - rigid)
+    } else if index < kinematics {
+        Workload::Kinematics(index - planning)
+    } else {
+        Workload::None
+    }
+}
+
 /// Number of workloads.
 #[wasm_bindgen]
 pub fn workload_count() -> usize {
-    workloads::WORKLOADS.len() + planning_workloads::PLANNING_WORKLOADS.len()
+    workloads::WORKLOADS.len()
+        + planning_workloads::PLANNING_WORKLOADS.len()
+        + kinematics_workloads::KINEMATICS_WORKLOADS.len()
 }
 
 /// Name of workload `index` (the criterion benchmark id); empty when out of range.
 #[wasm_bindgen]
 pub fn workload_name(index: usize) -> String {
-    let rigid = workloads::WORKLOADS.len();
-    if index < rigid {
-        workloads::WORKLOADS[index].name.to_owned()
-    } else {
-        planning_workloads::PLANNING_WORKLOADS
-            .get(index - rigid)
-            .map_or_else(String::new, |w| w.name.to_owned())
+    match workload(index) {
+        Workload::Rigid(i) => workloads::WORKLOADS[i].name.to_owned(),
+        Workload::Planning(i) => planning_workloads::PLANNING_WORKLOADS[i].name.to_owned(),
+        Workload::Kinematics(i) => kinematics_workloads::KINEMATICS_WORKLOADS[i]
+            .name
+            .to_owned(),
+        Workload::None => String::new(),
     }
 }
 
-/// Builds the inputs of workload `index` ahead of timing (the planning grid); cheap otherwise.
+/// Builds the inputs of workload `index` ahead of timing (the planning grid, the kinematics
+/// robots); cheap otherwise.
 #[wasm_bindgen]
 pub fn prepare_workload(index: usize) {
-    if index >= workloads::WORKLOADS.len() {
-        planning_inputs();
+    match workload(index) {
+        Workload::Planning(_) => {
+            planning_inputs();
+        }
+        Workload::Kinematics(_) => {
+            kinematics_inputs();
+        }
+        Workload::Rigid(_) | Workload::None => {}
     }
 }
 
 /// Runs workload `index` for `iterations` calls; does nothing for an out-of-range index.
 #[wasm_bindgen]
 pub fn run_workload(index: usize, iterations: usize) {
-    let rigid = workloads::WORKLOADS.len();
-    if index < rigid {
-        let inputs = workloads::Inputs::new();
-        workloads::run_many(&inputs, index, iterations);
-    } else if let Some(w) = planning_workloads::PLANNING_WORKLOADS.get(index - rigid) {
-        let inputs = planning_inputs();
-        for _ in 0..iterations {
-            (w.run)(inputs);
+    match workload(index) {
+        Workload::Rigid(i) => {
+            let inputs = workloads::Inputs::new();
+            workloads::run_many(&inputs, i, iterations);
         }
+        Workload::Planning(i) => {
+            let run = planning_workloads::PLANNING_WORKLOADS[i].run;
+            let inputs = planning_inputs();
+            for _ in 0..iterations {
+                run(inputs);
+            }
+        }
+        Workload::Kinematics(i) => {
+            kinematics_workloads::run_many(kinematics_inputs(), i, iterations);
+        }
+        Workload::None => {}
     }
 }

@@ -23,7 +23,23 @@
 //! ```
 //!
 //! and for `ω = 0`, `R = I`, `p = vθ` — the same values as [`crate::se3::exp`], without forming
-//! `[ω]` and `[ω]²`.
+//! `[ω]` and `[ω]²`. The translation is evaluated in the equal form
+//! `p = sin φ u + (1 − cos φ) k × u + (φ − sin φ)(k · u) k` (expand `(φ − sin φ)(k (k · u) − u)`),
+//! which for a revolute joint (`k · u = 0`) is just `sin φ u + (1 − cos φ) k × u`.
+//!
+//! The hot paths ([`poe_space`], [`poe_body`] and the Jacobians) allocate nothing but their result:
+//! the screw columns are read in place, an exactly unit `ω` (every preset's and every URDF revolute
+//! joint's) skips the normalisation, the sines and cosines of a chain are evaluated before the
+//! products (a libm call between two products makes the compiler spill the accumulated transform),
+//! the running product is kept as four padded columns (each product a sum of column multiples,
+//! which the compiler vectorises), and [`space_jacobian_into`] / [`body_jacobian_into`] fill a
+//! caller's `6 × n` matrix (for solvers that evaluate the Jacobian many times).
+
+#![allow(
+    clippy::inline_always,
+    reason = "measured with benches/kinematics.rs: out of line, the exponential returns its twelve \
+              numbers through memory and the product loops spill their accumulator"
+)]
 
 use nalgebra::{DVector, Matrix3, Matrix3xX, Matrix4, Matrix6xX, Vector3, Vector6};
 
@@ -72,51 +88,260 @@ impl Pose {
     /// `Ad_T V = [Rω; Rv + p × Rω]` without forming the 6 × 6 adjoint.
     #[inline]
     pub fn adjoint_apply(&self, s: &Vector6<f64>) -> Vector6<f64> {
-        let w = self.r * Vector3::new(s[0], s[1], s[2]);
-        let v = self.r * Vector3::new(s[3], s[4], s[5]) + self.p.cross(&w);
-        Vector6::new(w.x, w.y, w.z, v.x, v.y, v.z)
+        Vector6::from(self.adjoint_apply_slice(s.as_slice()))
     }
 
     /// The screw exponential `e^{[S]θ}` in closed form (see the module docs), for any screw `S`.
     #[inline]
     pub fn exp(s: &Vector6<f64>, theta: f64) -> Self {
-        let w = Vector3::new(s[0], s[1], s[2]);
-        let v = Vector3::new(s[3], s[4], s[5]);
-        let wn = w.norm();
-        if wn < 1e-9 {
-            if wn == 0.0 {
-                return Self {
-                    r: Matrix3::identity(),
-                    p: v * theta,
-                };
-            }
-            // A tiny but non-zero rotation: the general formula with its small-angle series.
-            return Self::from_matrix(&se3::exp(&(s * theta)));
+        Self::exp_slice(s.as_slice(), theta)
+    }
+
+    /// A tiny but non-zero rotation: the general formula with its small-angle series.
+    #[cold]
+    #[inline(never)]
+    fn exp_tiny(s: &[f64], theta: f64) -> Self {
+        let twist = Vector6::from_column_slice(s) * theta;
+        Self::from_matrix(&se3::exp(&twist))
+    }
+
+    /// [`Self::exp`] of the screw `s = [ω; v]` given as six numbers (a column of a screw list).
+    #[inline(always)]
+    fn exp_slice(s: &[f64], theta: f64) -> Self {
+        Self::exp_with(s, theta, screw_angle(s, theta).sin_cos())
+    }
+
+    /// [`Self::exp_slice`] given `(sin φ, cos φ)` of `φ =` [`screw_angle`]`(s, θ)`.
+    #[inline(always)]
+    #[allow(
+        clippy::float_cmp,
+        reason = "an exactly unit ω skips the normalisation; any other norm takes the general path"
+    )]
+    fn exp_with(s: &[f64], theta: f64, (sn, cs): (f64, f64)) -> Self {
+        let (wx, wy, wz) = (s[0], s[1], s[2]);
+        let (vx, vy, vz) = (s[3], s[4], s[5]);
+        let n2 = wx * wx + wy * wy + wz * wz;
+        if n2 == 0.0 {
+            return Self {
+                r: Matrix3::identity(),
+                p: Vector3::new(vx * theta, vy * theta, vz * theta),
+            };
         }
-        let k = w / wn;
-        let u = v / wn;
-        let phi = wn * theta;
-        let (sn, cs) = phi.sin_cos();
+        if n2 == 1.0 {
+            // k = ω, u = v, φ = θ.
+            return Self::exp_unit([wx, wy, wz], [vx, vy, vz], theta, sn, cs);
+        }
+        let wn = n2.sqrt();
+        if wn < 1e-9 {
+            return Self::exp_tiny(s, theta);
+        }
+        // k = ω/‖ω‖, u = v/‖ω‖, φ = ‖ω‖θ.
+        let inv = 1.0 / wn;
+        Self::exp_unit(
+            [wx * inv, wy * inv, wz * inv],
+            [vx * inv, vy * inv, vz * inv],
+            wn * theta,
+            sn,
+            cs,
+        )
+    }
+
+    /// `R = I + sin φ [k] + (1 − cos φ)[k]²` and
+    /// `p = sin φ u + (1 − cos φ) k × u + (φ − sin φ)(k · u) k` for a unit `k`, given `sin φ` and
+    /// `cos φ`.
+    #[inline(always)]
+    fn exp_unit(k: [f64; 3], u: [f64; 3], phi: f64, sn: f64, cs: f64) -> Self {
+        let [x, y, z] = k;
+        let [ux, uy, uz] = u;
         let one_c = 1.0 - cs;
-        let (x, y, z) = (k.x, k.y, k.z);
+        let (cx, cy, cz) = (one_c * x, one_c * y, one_c * z);
+        let (sx, sy, sz) = (sn * x, sn * y, sn * z);
+        let (cxy, cxz, cyz) = (cx * y, cx * z, cy * z);
         let r = Matrix3::new(
-            cs + one_c * x * x,
-            one_c * x * y - sn * z,
-            one_c * x * z + sn * y,
-            one_c * x * y + sn * z,
-            cs + one_c * y * y,
-            one_c * y * z - sn * x,
-            one_c * x * z - sn * y,
-            one_c * y * z + sn * x,
-            cs + one_c * z * z,
+            cs + cx * x,
+            cxy - sz,
+            cxz + sy,
+            cxy + sz,
+            cs + cy * y,
+            cyz - sx,
+            cxz - sy,
+            cyz + sx,
+            cs + cz * z,
         );
-        let p = u * phi + k.cross(&u) * one_c + (k * k.dot(&u) - u) * (phi - sn);
+        let h = (x * ux + y * uy + z * uz) * (phi - sn);
+        let p = Vector3::new(
+            sn * ux + one_c * (y * uz - z * uy) + h * x,
+            sn * uy + one_c * (z * ux - x * uz) + h * y,
+            sn * uz + one_c * (x * uy - y * ux) + h * z,
+        );
         Self { r, p }
+    }
+
+    /// `Ad_T S` for the screw given as six numbers.
+    #[inline]
+    fn adjoint_apply_slice(&self, s: &[f64]) -> [f64; 6] {
+        let r = &self.r;
+        let w = Vector3::new(
+            r.m11 * s[0] + r.m12 * s[1] + r.m13 * s[2],
+            r.m21 * s[0] + r.m22 * s[1] + r.m23 * s[2],
+            r.m31 * s[0] + r.m32 * s[1] + r.m33 * s[2],
+        );
+        let p = &self.p;
+        [
+            w.x,
+            w.y,
+            w.z,
+            r.m11 * s[3] + r.m12 * s[4] + r.m13 * s[5] + (p.y * w.z - p.z * w.y),
+            r.m21 * s[3] + r.m22 * s[4] + r.m23 * s[5] + (p.z * w.x - p.x * w.z),
+            r.m31 * s[3] + r.m32 * s[4] + r.m33 * s[5] + (p.x * w.y - p.y * w.x),
+        ]
+    }
+}
+
+/// The accumulator of the PoE loops: the columns of `[R p]`, each padded to four lanes, so that
+/// every product is a sum of multiples of columns (which the compiler turns into SIMD lanes). The
+/// sums are taken in the same order as in [`Pose::compose`], so the values are the same.
+#[derive(Clone, Copy)]
+struct Frame([[f64; 4]; 4]);
+
+impl Frame {
+    #[inline(always)]
+    fn from_pose(t: &Pose) -> Self {
+        let (r, p) = (&t.r, &t.p);
+        Self([
+            [r.m11, r.m21, r.m31, 0.0],
+            [r.m12, r.m22, r.m32, 0.0],
+            [r.m13, r.m23, r.m33, 0.0],
+            [p.x, p.y, p.z, 0.0],
+        ])
+    }
+
+    /// `R (x, y, z)`.
+    #[inline(always)]
+    fn rotate(&self, x: f64, y: f64, z: f64) -> [f64; 4] {
+        let c = &self.0;
+        std::array::from_fn(|i| c[0][i] * x + c[1][i] * y + c[2][i] * z)
+    }
+
+    /// `self · e`.
+    #[inline(always)]
+    fn mul(&self, e: &Pose) -> Self {
+        let r = &e.r;
+        let mut p = self.rotate(e.p.x, e.p.y, e.p.z);
+        for (pi, ti) in p.iter_mut().zip(self.0[3]) {
+            *pi += ti;
+        }
+        Self([
+            self.rotate(r.m11, r.m21, r.m31),
+            self.rotate(r.m12, r.m22, r.m32),
+            self.rotate(r.m13, r.m23, r.m33),
+            p,
+        ])
+    }
+
+    /// `Ad_T S = [Rω; Rv + p × Rω]` for the screw given as six numbers.
+    #[inline(always)]
+    fn adjoint_apply(&self, s: &[f64]) -> [f64; 6] {
+        let w = self.rotate(s[0], s[1], s[2]);
+        let v = self.rotate(s[3], s[4], s[5]);
+        let p = &self.0[3];
+        [
+            w[0],
+            w[1],
+            w[2],
+            v[0] + (p[1] * w[2] - p[2] * w[1]),
+            v[1] + (p[2] * w[0] - p[0] * w[2]),
+            v[2] + (p[0] * w[1] - p[1] * w[0]),
+        ]
+    }
+
+    fn to_matrix(self) -> Matrix4<f64> {
+        let c = &self.0;
+        Matrix4::new(
+            c[0][0], c[1][0], c[2][0], c[3][0], c[0][1], c[1][1], c[2][1], c[3][1], c[0][2],
+            c[1][2], c[2][2], c[3][2], 0.0, 0.0, 0.0, 1.0,
+        )
     }
 }
 
 fn column(screws: &Matrix6xX<f64>, i: usize) -> Vector6<f64> {
     screws.fixed_view::<6, 1>(0, i).into_owned()
+}
+
+/// The rotation angle `φ = ‖ω‖θ` of `e^{[S]θ}` for the screw `s = [ω; v]` (`θ` itself for a unit
+/// `ω`; `0` for `ω = 0`, whose sine and cosine are then not used).
+#[inline(always)]
+#[allow(
+    clippy::float_cmp,
+    reason = "the same exact test as in Pose::exp_with, so both see the same φ"
+)]
+fn screw_angle(s: &[f64], theta: f64) -> f64 {
+    let n2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
+    if n2 == 1.0 { theta } else { n2.sqrt() * theta }
+}
+
+/// Joints whose sines and cosines are evaluated together, before the products that use them: a
+/// libm call inside the product loop makes the compiler save and restore the whole accumulator
+/// around every call.
+const TRIG_BATCH: usize = 16;
+
+/// `(sin φᵢ, cos φᵢ)` for `φᵢ =` [`screw_angle`]`(Sᵢ, sign · θᵢ)`, `i ∈ range` (at most
+/// [`TRIG_BATCH`] joints), at index `i − range.start`.
+#[inline(always)]
+fn batch_sin_cos(
+    screws: &Matrix6xX<f64>,
+    theta: &DVector<f64>,
+    range: std::ops::Range<usize>,
+    sign: f64,
+) -> [(f64, f64); TRIG_BATCH] {
+    let mut out = [(0.0, 1.0); TRIG_BATCH];
+    for (o, i) in out.iter_mut().zip(range) {
+        *o = screw_angle(screw(screws, i), sign * theta[i]).sin_cos();
+    }
+    out
+}
+
+/// `e^{[Sᵢ] sign·θᵢ}` for `i ∈ joints`, in increasing order (`forward`) or in decreasing order,
+/// passed to `f` with `i`; the sines and cosines are evaluated in batches of [`TRIG_BATCH`].
+#[inline(always)]
+fn for_each_exp(
+    screws: &Matrix6xX<f64>,
+    theta: &DVector<f64>,
+    joints: std::ops::Range<usize>,
+    sign: f64,
+    forward: bool,
+    mut f: impl FnMut(usize, Pose),
+) {
+    let (lo, hi) = (joints.start, joints.end.max(joints.start));
+    let mut done = 0;
+    while lo + done < hi {
+        let count = (hi - lo - done).min(TRIG_BATCH);
+        let batch = if forward {
+            lo + done..lo + done + count
+        } else {
+            hi - done - count..hi - done
+        };
+        let sc = batch_sin_cos(screws, theta, batch.clone(), sign);
+        let start = batch.start;
+        let mut step = |i: usize| {
+            f(
+                i,
+                Pose::exp_with(screw(screws, i), sign * theta[i], sc[i - start]),
+            );
+        };
+        if forward {
+            batch.for_each(&mut step);
+        } else {
+            batch.rev().for_each(&mut step);
+        }
+        done += count;
+    }
+}
+
+/// Column `i` of a screw list as six numbers, in place.
+#[inline]
+fn screw(screws: &Matrix6xX<f64>, i: usize) -> &[f64] {
+    &screws.as_slice()[6 * i..6 * i + 6]
 }
 
 /// `e^{[S₁]θ₁}⋯e^{[Sₙ]θₙ} M` for any screw list (MR's `FKinSpace`); `θ` may be shorter than the
@@ -126,11 +351,15 @@ fn column(screws: &Matrix6xX<f64>, i: usize) -> Vector6<f64> {
 /// If `theta` has more entries than `slist` has columns (a programming error; [`fk_space`] checks
 /// user input first).
 pub fn poe_space(m: &Matrix4<f64>, slist: &Matrix6xX<f64>, theta: &DVector<f64>) -> Matrix4<f64> {
-    let mut t = Pose::identity();
-    for (i, &q) in theta.iter().enumerate() {
-        t = t.compose(&Pose::exp(&column(slist, i), q));
-    }
-    t.compose(&Pose::from_matrix(m)).to_matrix()
+    let mut t = Frame::from_pose(&Pose::identity());
+    for_each_exp(slist, theta, 0..theta.len(), 1.0, true, |i, e| {
+        t = if i == 0 {
+            Frame::from_pose(&e)
+        } else {
+            t.mul(&e)
+        };
+    });
+    t.mul(&Pose::from_matrix(m)).to_matrix()
 }
 
 /// `M e^{[B₁]θ₁}⋯e^{[Bₙ]θₙ}` for any screw list (MR's `FKinBody`).
@@ -138,10 +367,10 @@ pub fn poe_space(m: &Matrix4<f64>, slist: &Matrix6xX<f64>, theta: &DVector<f64>)
 /// # Panics
 /// If `theta` has more entries than `blist` has columns.
 pub fn poe_body(m: &Matrix4<f64>, blist: &Matrix6xX<f64>, theta: &DVector<f64>) -> Matrix4<f64> {
-    let mut t = Pose::from_matrix(m);
-    for (i, &q) in theta.iter().enumerate() {
-        t = t.compose(&Pose::exp(&column(blist, i), q));
-    }
+    let mut t = Frame::from_pose(&Pose::from_matrix(m));
+    for_each_exp(blist, theta, 0..theta.len(), 1.0, true, |_, e| {
+        t = t.mul(&e);
+    });
     t.to_matrix()
 }
 
@@ -151,18 +380,38 @@ pub fn poe_body(m: &Matrix4<f64>, blist: &Matrix6xX<f64>, theta: &DVector<f64>) 
 /// # Panics
 /// If `theta.len()` differs from the number of columns.
 pub fn space_jacobian(slist: &Matrix6xX<f64>, theta: &DVector<f64>) -> Matrix6xX<f64> {
+    let mut j = Matrix6xX::zeros(slist.ncols());
+    space_jacobian_into(slist, theta, &mut j);
+    j
+}
+
+/// [`space_jacobian`] written into `j` (resized to `6 × n` if needed, so a reused matrix is never
+/// reallocated).
+///
+/// # Panics
+/// If `theta.len()` differs from the number of columns of `slist`.
+pub fn space_jacobian_into(slist: &Matrix6xX<f64>, theta: &DVector<f64>, j: &mut Matrix6xX<f64>) {
     let n = slist.ncols();
     assert_eq!(theta.len(), n, "one joint value per screw axis");
-    let mut j = Matrix6xX::zeros(n);
-    let mut t = Pose::identity();
-    for i in 0..n {
-        let s = column(slist, i);
-        j.set_column(i, &t.adjoint_apply(&s));
-        if i + 1 < n {
-            t = t.compose(&Pose::exp(&s, theta[i]));
-        }
+    if j.ncols() != n {
+        *j = Matrix6xX::zeros(n);
     }
-    j
+    if n == 0 {
+        return;
+    }
+    let out = j.as_mut_slice();
+    out[..6].copy_from_slice(screw(slist, 0));
+    // Joints counted from 0: once the exponentials of joints 0 to i are multiplied, column i + 1 is
+    // the adjoint of that product applied to screw i + 1.
+    let mut t = Frame::from_pose(&Pose::identity());
+    for_each_exp(slist, theta, 0..n - 1, 1.0, true, |i, e| {
+        t = if i == 0 {
+            Frame::from_pose(&e)
+        } else {
+            t.mul(&e)
+        };
+        out[6 * (i + 1)..6 * (i + 2)].copy_from_slice(&t.adjoint_apply(screw(slist, i + 1)));
+    });
 }
 
 /// The body Jacobian `[Jᵇ₁ … Jᵇₙ]`, `Jᵇᵢ = Ad_{e^{−[Bₙ]θₙ}⋯e^{−[Bᵢ₊₁]θᵢ₊₁}} Bᵢ` (MR's
@@ -171,18 +420,37 @@ pub fn space_jacobian(slist: &Matrix6xX<f64>, theta: &DVector<f64>) -> Matrix6xX
 /// # Panics
 /// If `theta.len()` differs from the number of columns.
 pub fn body_jacobian(blist: &Matrix6xX<f64>, theta: &DVector<f64>) -> Matrix6xX<f64> {
+    let mut j = Matrix6xX::zeros(blist.ncols());
+    body_jacobian_into(blist, theta, &mut j);
+    j
+}
+
+/// [`body_jacobian`] written into `j` (resized to `6 × n` if needed).
+///
+/// # Panics
+/// If `theta.len()` differs from the number of columns of `blist`.
+pub fn body_jacobian_into(blist: &Matrix6xX<f64>, theta: &DVector<f64>, j: &mut Matrix6xX<f64>) {
     let n = blist.ncols();
     assert_eq!(theta.len(), n, "one joint value per screw axis");
-    let mut j = Matrix6xX::zeros(n);
-    let mut t = Pose::identity();
-    for i in (0..n).rev() {
-        let b = column(blist, i);
-        j.set_column(i, &t.adjoint_apply(&b));
-        if i > 0 {
-            t = t.compose(&Pose::exp(&b, -theta[i]));
-        }
+    if j.ncols() != n {
+        *j = Matrix6xX::zeros(n);
     }
-    j
+    if n == 0 {
+        return;
+    }
+    let out = j.as_mut_slice();
+    out[6 * (n - 1)..].copy_from_slice(screw(blist, n - 1));
+    // Joints counted from 0: once the exponentials e^{−[B]θ} of joints n − 1 down to i are
+    // multiplied, column i − 1 is the adjoint of that product applied to screw i − 1.
+    let mut t = Frame::from_pose(&Pose::identity());
+    for_each_exp(blist, theta, 1..n, -1.0, false, |i, e| {
+        t = if i + 1 == n {
+            Frame::from_pose(&e)
+        } else {
+            t.mul(&e)
+        };
+        out[6 * (i - 1)..6 * i].copy_from_slice(&t.adjoint_apply(screw(blist, i - 1)));
+    });
 }
 
 /// The tool pose `T(θ)` by the space form of the product of exponentials.
