@@ -28,10 +28,10 @@
 //! Angles are radians; closed-form solutions are wrapped to `(−π, π]`. Joint numbers in messages and
 //! in [`ElbowStep::joints`] are 1-based, as in the notes.
 
-use nalgebra::{DMatrix, DVector, Matrix4, Matrix6xX, SVD, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Matrix6xX, SVD, Vector3, Vector6};
 
 use crate::angles::wrap_to_pi;
-use crate::kinematics::{Pose, body_jacobian, poe_body, poe_space, space_jacobian};
+use crate::kinematics::{ChainExps, Pose, poe_space};
 use crate::manipulability::MAX_JACOBIAN_DIM;
 use crate::planning::SplitMix64;
 use crate::robot::{AXIS_TOL, JointKind, Robot, RobotError};
@@ -144,6 +144,21 @@ fn unit_axis(omega: &Vector3<f64>, what: &'static str) -> Result<Vector3<f64>, I
 /// A target accepted by the solvers: finite, within [`TARGET_TOL`] of SE(3), projected onto it.
 fn checked_transform(t: &Matrix4<f64>, what: &'static str) -> Result<Matrix4<f64>, IkError> {
     check_finite(what, t.iter())?;
+    // A transform that is already in SE(3) to rounding (the usual case: a pose computed by forward
+    // kinematics) is used as it is; projecting it would move it by less than 1e-12 and costs two
+    // 3 × 3 SVDs.
+    let (r, _) = se3::parts(t);
+    #[allow(
+        clippy::float_cmp,
+        reason = "an exact homogeneous bottom row, as forward kinematics writes it; anything else is projected"
+    )]
+    let exact_bottom = t[(3, 0)] == 0.0 && t[(3, 1)] == 0.0 && t[(3, 2)] == 0.0 && t[(3, 3)] == 1.0;
+    if exact_bottom
+        && (r.transpose() * r - nalgebra::Matrix3::identity()).norm() <= 1e-12
+        && r.determinant() > 0.0
+    {
+        return Ok(*t);
+    }
     let d = se3::distance(t);
     if d.is_nan() || d > TARGET_TOL {
         return Err(IkError::NotTransform {
@@ -1705,22 +1720,66 @@ struct Chain<'a> {
 }
 
 impl Chain<'_> {
-    fn error(&self, theta: &DVector<f64>, target: &Matrix4<f64>) -> Vector6<f64> {
+    /// The error twist at `θ`, leaving the joints' exponentials in `exps` for [`Self::jacobian`].
+    fn error(
+        &self,
+        theta: &DVector<f64>,
+        target: &Matrix4<f64>,
+        exps: &mut ChainExps,
+    ) -> Vector6<f64> {
+        exps.evaluate(self.screws, theta);
         match self.frame {
-            ErrorFrame::Body => body_error_twist(&poe_body(self.home, self.screws, theta), target),
-            ErrorFrame::Space => {
-                space_error_twist(&poe_space(self.home, self.screws, theta), target)
-            }
+            ErrorFrame::Body => body_error_twist(&exps.fk_body(self.home), target),
+            ErrorFrame::Space => space_error_twist(&exps.fk_space(self.home), target),
         }
     }
 
-    fn jacobian(&self, theta: &DVector<f64>) -> DMatrix<f64> {
-        let j = match self.frame {
-            ErrorFrame::Body => body_jacobian(self.screws, theta),
-            ErrorFrame::Space => space_jacobian(self.screws, theta),
-        };
-        DMatrix::from_column_slice(6, j.ncols(), j.as_slice())
+    /// The Jacobian at the `θ` of the last [`Self::error`], into `j`.
+    fn jacobian(&self, exps: &ChainExps, j: &mut Matrix6xX<f64>) {
+        match self.frame {
+            ErrorFrame::Body => exps.body_jacobian_into(self.screws, j),
+            ErrorFrame::Space => exps.space_jacobian_into(self.screws, j),
+        }
     }
+}
+
+/// The Newton step `Δθ = J⁺ V` for a `6 × n` Jacobian, with the value of [`pseudo_inverse`] at
+/// tolerance `rcond` but without an SVD where none is needed:
+///
+/// - `n = 6`: `Δθ = J⁻¹ V` by LU when `|det J| / ‖J‖_F⁶ > rcond`. That bound implies
+///   `σ_min/σ_max > rcond` (since `σ_max ≤ ‖J‖_F` and `σ_min ≥ |det J| / σ_max⁵`), so no singular value
+///   would be cut and `J⁺ = J⁻¹`.
+/// - `n > 6`: `Δθ = Jᵀ (J Jᵀ)⁻¹ V` by Cholesky when `det(J Jᵀ) / ‖J Jᵀ‖_F⁶ > rcond²` (the singular
+///   values of `J Jᵀ` are `σᵢ²`): `J` has full row rank with no cut, and this is `J⁺ V`.
+/// - otherwise (fewer joints, or close to a singularity) the SVD of [`pseudo_inverse`].
+fn newton_step(j: &Matrix6xX<f64>, v: &Vector6<f64>, rcond: f64) -> Result<DVector<f64>, IkError> {
+    let n = j.ncols();
+    let finite = |x: &[f64]| x.iter().all(|e| e.is_finite());
+    if n == 6 {
+        let a = Matrix6::from_column_slice(j.as_slice());
+        let fro = a.norm();
+        let lu = a.lu();
+        if fro > 0.0
+            && lu.determinant().abs() / fro.powi(6) > rcond
+            && let Some(x) = lu.solve(v).filter(|x| finite(x.as_slice()))
+        {
+            return Ok(DVector::from_column_slice(x.as_slice()));
+        }
+    } else if n > 6 {
+        let jjt: Matrix6<f64> = j * j.transpose();
+        let fro = jjt.norm();
+        if fro > 0.0
+            && let Some(ch) = jjt.cholesky()
+            && ch.determinant() / fro.powi(6) > rcond * rcond
+        {
+            let x = j.transpose() * ch.solve(v);
+            if finite(x.as_slice()) {
+                return Ok(x);
+            }
+        }
+    }
+    let jd = DMatrix::from_column_slice(6, n, j.as_slice());
+    pseudo_inverse(&jd, rcond).map(|p| p * DVector::from_column_slice(v.as_slice()))
 }
 
 /// How a step is computed.
@@ -1747,8 +1806,10 @@ fn run(
         frame: chain.frame,
     };
     let mut k = 0;
+    let mut exps = ChainExps::default();
+    let mut j = Matrix6xX::zeros(n);
     loop {
-        let twist = chain.error(&theta, target);
+        let twist = chain.error(&theta, target, &mut exps);
         let error_angular = se3::angular(&twist).norm();
         let error_linear = se3::linear(&twist).norm();
         let mut iterate = IkIterate {
@@ -1771,11 +1832,14 @@ fn run(
             iterates.push(iterate);
             return finish(iterates, theta, stop);
         }
-        let j = chain.jacobian(&theta);
-        let v = DVector::from_column_slice(twist.as_slice());
+        chain.jacobian(&exps, &mut j);
         let raw = match update {
-            Update::Newton => pseudo_inverse(&j, options.rcond).map(|p| p * v),
-            Update::Dls(dls, _) => dls_step(&j, &v, dls.damping),
+            Update::Newton => newton_step(&j, &twist, options.rcond),
+            Update::Dls(dls, _) => dls_step(
+                &DMatrix::from_column_slice(6, j.ncols(), j.as_slice()),
+                &DVector::from_column_slice(twist.as_slice()),
+                dls.damping,
+            ),
         };
         let Ok(mut raw) = raw else {
             iterates.push(iterate);
@@ -2125,4 +2189,98 @@ pub fn solve_with_restarts(
         best,
         attempts,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    fn matrix(n: usize, seed: u64) -> Matrix6xX<f64> {
+        let mut rng = SplitMix64::new(seed);
+        Matrix6xX::from_fn(n, |_, _| 2.0 * rng.unit() - 1.0)
+    }
+
+    fn reference(j: &Matrix6xX<f64>, v: &Vector6<f64>, rcond: f64) -> DVector<f64> {
+        let jd = DMatrix::from_column_slice(6, j.ncols(), j.as_slice());
+        pseudo_inverse(&jd, rcond).expect("finite input") * DVector::from_column_slice(v.as_slice())
+    }
+
+    #[test]
+    fn the_fast_newton_step_is_the_pseudo_inverse_step() {
+        let v = Vector6::new(0.3, -0.2, 0.5, 0.1, 0.7, -0.4);
+        for seed in 0..50 {
+            for n in [3, 6, 7, 9] {
+                let j = matrix(n, seed);
+                let fast = newton_step(&j, &v, 1e-10).expect("finite input");
+                let slow = reference(&j, &v, 1e-10);
+                assert!(
+                    (&fast - &slow).norm() <= 1e-8 * (1.0 + slow.norm()),
+                    "n = {n}, seed {seed}: {fast} vs {slow}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn near_a_singularity_the_step_is_the_truncated_pseudo_inverse() {
+        let v = Vector6::new(0.3, -0.2, 0.5, 0.1, 0.7, -0.4);
+        for n in [6, 7] {
+            let mut j = matrix(n, 7);
+            // Make the last row a combination of the others (rank 5) plus a 1e-13 perturbation,
+            // below rcond = 1e-10: the pseudo-inverse cuts that direction and the step stays bounded.
+            for c in 0..n {
+                j[(5, c)] = j[(0, c)] - 2.0 * j[(3, c)] + 1e-13 * (c as f64);
+            }
+            let fast = newton_step(&j, &v, 1e-10).expect("finite input");
+            let slow = reference(&j, &v, 1e-10);
+            assert!(
+                (&fast - &slow).norm() <= 1e-8 * (1.0 + slow.norm()),
+                "n = {n}"
+            );
+            assert!(
+                fast.norm() < 1e3,
+                "the cut direction does not blow up the step: {fast}"
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod chain_exps_tests {
+    use crate::kinematics::{ChainExps, body_jacobian, poe_body, poe_space, space_jacobian};
+    use crate::robot::presets::Preset;
+    use nalgebra::{DVector, Matrix6xX};
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn shared_exponentials_give_the_same_pose_and_jacobians() {
+        let mut exps = ChainExps::default();
+        let mut j = Matrix6xX::zeros(0);
+        for preset in Preset::ALL {
+            let robot = preset.robot();
+            let n = robot.dof();
+            let theta = DVector::from_fn(n, |i, _| 0.3 + 0.4 * (i as f64).sin());
+            exps.evaluate(robot.space_screws(), &theta);
+            let t = poe_space(robot.home(), robot.space_screws(), &theta);
+            assert!(
+                (exps.fk_space(robot.home()) - t).norm() < 1e-12,
+                "{}",
+                preset.id()
+            );
+            exps.space_jacobian_into(robot.space_screws(), &mut j);
+            assert!((&j - space_jacobian(robot.space_screws(), &theta)).norm() < 1e-12);
+            exps.evaluate(robot.body_screws(), &theta);
+            let tb = poe_body(robot.home(), robot.body_screws(), &theta);
+            assert!(
+                (exps.fk_body(robot.home()) - tb).norm() < 1e-12,
+                "{}",
+                preset.id()
+            );
+            exps.body_jacobian_into(robot.body_screws(), &mut j);
+            assert!((&j - body_jacobian(robot.body_screws(), &theta)).norm() < 1e-12);
+        }
+    }
 }

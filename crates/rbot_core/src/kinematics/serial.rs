@@ -453,6 +453,97 @@ pub fn body_jacobian_into(blist: &Matrix6xX<f64>, theta: &DVector<f64>, j: &mut 
     });
 }
 
+/// The exponentials `Eᵢ = e^{[Sᵢ]θᵢ}` of one configuration, evaluated once and shared by the forward
+/// kinematics and the Jacobian of the same screw list (what each Newton step of the numerical IK
+/// needs): [`ChainExps::fk_space`] / [`ChainExps::fk_body`] multiply them out, and
+/// [`ChainExps::space_jacobian_into`] / [`ChainExps::body_jacobian_into`] give the same columns as
+/// [`space_jacobian`] / [`body_jacobian`] (the body form uses `Eᵢ⁻¹ = (Rᵀ, −Rᵀp)` for
+/// `e^{−[Bᵢ]θᵢ}`), without evaluating a sine twice. Reusing one value keeps its buffer.
+#[derive(Clone, Debug, Default)]
+pub struct ChainExps {
+    exps: Vec<Pose>,
+}
+
+impl ChainExps {
+    /// Evaluates `Eᵢ = e^{[Sᵢ]θᵢ}` for every joint of `screws` at `theta`.
+    ///
+    /// # Panics
+    /// If `theta` has more entries than `screws` has columns.
+    pub fn evaluate(&mut self, screws: &Matrix6xX<f64>, theta: &DVector<f64>) {
+        self.exps.clear();
+        let exps = &mut self.exps;
+        for_each_exp(screws, theta, 0..theta.len(), 1.0, true, |_, e| {
+            exps.push(e);
+        });
+    }
+
+    /// `E₁⋯Eₙ M` (the space form, for a list of space screws).
+    pub fn fk_space(&self, m: &Matrix4<f64>) -> Matrix4<f64> {
+        let mut t = Frame::from_pose(&Pose::identity());
+        for e in &self.exps {
+            t = t.mul(e);
+        }
+        t.mul(&Pose::from_matrix(m)).to_matrix()
+    }
+
+    /// `M E₁⋯Eₙ` (the body form, for a list of body screws).
+    pub fn fk_body(&self, m: &Matrix4<f64>) -> Matrix4<f64> {
+        let mut t = Frame::from_pose(&Pose::from_matrix(m));
+        for e in &self.exps {
+            t = t.mul(e);
+        }
+        t.to_matrix()
+    }
+
+    /// The space Jacobian of `slist` (the screws these exponentials were evaluated for) into `j`.
+    ///
+    /// # Panics
+    /// If `slist` has fewer columns than there are exponentials.
+    pub fn space_jacobian_into(&self, slist: &Matrix6xX<f64>, j: &mut Matrix6xX<f64>) {
+        let n = self.exps.len();
+        if j.ncols() != n {
+            *j = Matrix6xX::zeros(n);
+        }
+        if n == 0 {
+            return;
+        }
+        let out = j.as_mut_slice();
+        out[..6].copy_from_slice(screw(slist, 0));
+        let mut t = Frame::from_pose(&Pose::identity());
+        for i in 0..n - 1 {
+            t = t.mul(&self.exps[i]);
+            out[6 * (i + 1)..6 * (i + 2)].copy_from_slice(&t.adjoint_apply(screw(slist, i + 1)));
+        }
+    }
+
+    /// The body Jacobian of `blist` (the screws these exponentials were evaluated for) into `j`.
+    ///
+    /// # Panics
+    /// If `blist` has fewer columns than there are exponentials.
+    pub fn body_jacobian_into(&self, blist: &Matrix6xX<f64>, j: &mut Matrix6xX<f64>) {
+        let n = self.exps.len();
+        if j.ncols() != n {
+            *j = Matrix6xX::zeros(n);
+        }
+        if n == 0 {
+            return;
+        }
+        let out = j.as_mut_slice();
+        out[6 * (n - 1)..].copy_from_slice(screw(blist, n - 1));
+        let mut t = Frame::from_pose(&Pose::identity());
+        for i in (1..n).rev() {
+            let e = &self.exps[i];
+            let rt = e.r.transpose();
+            let inverse = Pose {
+                r: rt,
+                p: -(rt * e.p),
+            };
+            t = t.mul(&inverse);
+            out[6 * (i - 1)..6 * i].copy_from_slice(&t.adjoint_apply(screw(blist, i - 1)));
+        }
+    }
+}
+
 /// The tool pose `T(θ)` by the space form of the product of exponentials.
 ///
 /// # Errors
