@@ -306,31 +306,41 @@ mod native {
                 seed: 1,
                 within_limits: true,
             };
-            let begin = Instant::now();
-            let mut successes = 0;
-            for target in &targets {
-                let result = solve_with_restarts(
-                    robot,
-                    target,
-                    &start,
-                    &ik_options(),
-                    &IkMethod::NewtonRaphson,
-                    &options,
-                );
-                if let Ok(r) = result
-                    && let Some(q) = r.solution
-                    && verified(robot, &q, target)
-                {
-                    successes += 1;
+            // Newton–Raphson (limits ignored, answers outside them rejected), and damped least
+            // squares with every step clamped into the limits (λ = 0.01, steps ≤ 0.5 rad).
+            for (solver, method) in [
+                ("rbot_core", IkMethod::NewtonRaphson),
+                (
+                    "rbot_core_dls",
+                    IkMethod::DampedLeastSquares(rbot_core::ik::DlsOptions::default()),
+                ),
+            ] {
+                let begin = Instant::now();
+                let mut successes = 0;
+                for target in &targets {
+                    let result = solve_with_restarts(
+                        robot,
+                        target,
+                        &start,
+                        &ik_options(),
+                        &method,
+                        &options,
+                    );
+                    if let Ok(r) = result
+                        && let Some(q) = r.solution
+                        && verified(robot, &q, target)
+                    {
+                        successes += 1;
+                    }
                 }
+                rows.push(SuccessRow {
+                    robot: name,
+                    solver,
+                    restarts,
+                    successes,
+                    mean_ns: begin.elapsed().as_nanos() as f64 / SUCCESS_TARGETS as f64,
+                });
             }
-            rows.push(SuccessRow {
-                robot: name,
-                solver: "rbot_core",
-                restarts,
-                successes,
-                mean_ns: begin.elapsed().as_nanos() as f64 / SUCCESS_TARGETS as f64,
-            });
             let mut rng = SplitMix64(1);
             let begin = Instant::now();
             let successes = targets
