@@ -1749,8 +1749,10 @@ impl Chain<'_> {
 /// - `n = 6`: `Δθ = J⁻¹ V` by LU when `|det J| / ‖J‖_F⁶ > rcond`. That bound implies
 ///   `σ_min/σ_max > rcond` (since `σ_max ≤ ‖J‖_F` and `σ_min ≥ |det J| / σ_max⁵`), so no singular value
 ///   would be cut and `J⁺ = J⁻¹`.
-/// - `n > 6`: `Δθ = Jᵀ (J Jᵀ)⁻¹ V` by Cholesky when `det(J Jᵀ) / ‖J Jᵀ‖_F⁶ > rcond²` (the singular
-///   values of `J Jᵀ` are `σᵢ²`): `J` has full row rank with no cut, and this is `J⁺ V`.
+/// - `n > 6`: `Δθ = Jᵀ (J Jᵀ)⁻¹ V` by Cholesky when `det(J Jᵀ) / ‖J Jᵀ‖_F⁶ > max(rcond², 10⁻¹²)`
+///   (the singular values of `J Jᵀ` are `σᵢ²`): `J` has full row rank with no cut, and this is
+///   `J⁺ V`. The floor matters: forming `J Jᵀ` squares the condition number, and its rounding
+///   (≈ ε‖J Jᵀ‖) could otherwise make a numerically singular `J` look invertible.
 /// - otherwise (fewer joints, or close to a singularity) the SVD of [`pseudo_inverse`].
 fn newton_step(j: &Matrix6xX<f64>, v: &Vector6<f64>, rcond: f64) -> Result<DVector<f64>, IkError> {
     let n = j.ncols();
@@ -1770,7 +1772,7 @@ fn newton_step(j: &Matrix6xX<f64>, v: &Vector6<f64>, rcond: f64) -> Result<DVect
         let fro = jjt.norm();
         if fro > 0.0
             && let Some(ch) = jjt.cholesky()
-            && ch.determinant() / fro.powi(6) > rcond * rcond
+            && ch.determinant() / fro.powi(6) > (rcond * rcond).max(1e-12)
         {
             let x = j.transpose() * ch.solve(v);
             if finite(x.as_slice()) {
@@ -2237,7 +2239,7 @@ mod tests {
             let slow = reference(&j, &v, 1e-10);
             assert!(
                 (&fast - &slow).norm() <= 1e-8 * (1.0 + slow.norm()),
-                "n = {n}"
+                "n = {n}: {fast} vs {slow}"
             );
             assert!(
                 fast.norm() < 1e3,

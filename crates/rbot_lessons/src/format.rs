@@ -1,5 +1,26 @@
 //! Number formatting for display: readable at ordinary sizes, honest at extreme ones.
 
+/// Below this, a residual (how far a computed pose is from its target) is rounding: shown as
+/// "< 1e-12" rather than as digits that change with every build of the kernels.
+pub const ROUNDING_LEVEL: f64 = 1e-12;
+
+/// A residual or difference that should be zero: `< 1e-12` when it is rounding (below
+/// [`ROUNDING_LEVEL`]), else [`number`] with 2 significant digits (`NaN` and `∞` spelled out).
+///
+/// ```
+/// use rbot_lessons::format::residual;
+/// assert_eq!(residual(3.1e-16), "< 1e-12");
+/// assert_eq!(residual(2.5e-3), "0.0025");
+/// assert_eq!(residual(f64::NAN), "NaN");
+/// ```
+pub fn residual(x: f64) -> String {
+    if x.abs() < ROUNDING_LEVEL {
+        "< 1e-12".to_owned()
+    } else {
+        number(x, 2)
+    }
+}
+
 /// Formats `x` with about `significant` significant digits: plain notation for magnitudes in
 /// [10⁻³, 10⁵), scientific otherwise, and `0`, `∞`, `−∞`, `NaN` spelled out (a `NaN` is shown, not
 /// hidden).

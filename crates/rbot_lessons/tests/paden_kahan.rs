@@ -235,13 +235,14 @@ fn the_elbow_walk_through_reaches_a_tiny_residual() {
             click(&mut h, "Next");
         }
     }
-    let residual: f64 = shown(&h, "FK residual ‖T(θ) − T_d‖")
-        .parse()
-        .expect("a number");
-    assert!(residual < 1e-9, "{residual}");
+    assert!(
+        ik.solutions[0].residual < 1e-9,
+        "{}",
+        ik.solutions[0].residual
+    );
     assert_eq!(
         shown(&h, "FK residual ‖T(θ) − T_d‖"),
-        format::number(ik.solutions[0].residual, 3)
+        format::residual(ik.solutions[0].residual)
     );
     click(&mut h, "Next");
     assert_eq!(h.state().step(), STEPS, "Next stops at the last step");
@@ -260,10 +261,15 @@ fn the_branch_picker_follows_another_solution() {
     click(&mut h, "Solution 3");
     assert_eq!(h.state().branch(), 2);
     let ik = h.state().elbow_ik().expect("posed");
-    let residual: f64 = shown(&h, "FK residual ‖T(θ) − T_d‖")
-        .parse()
-        .expect("a number");
-    assert!(residual < 1e-9, "{residual}");
+    assert!(
+        ik.solutions[2].residual < 1e-9,
+        "{}",
+        ik.solutions[2].residual
+    );
+    assert_eq!(
+        shown(&h, "FK residual ‖T(θ) − T_d‖"),
+        format::residual(ik.solutions[2].residual)
+    );
     let want = format!("θ₆ = {}", format::degrees(ik.solutions[2].theta[5]));
     assert_eq!(shown(&h, "this step fixes"), want);
     assert!(

@@ -1585,10 +1585,11 @@ impl InverseKinematics {
             .num_columns(2)
             .show(ui, |ui| {
                 for (k, s) in ik.solutions.iter().enumerate() {
+                    let residual = format::residual(s.residual);
+                    let relation = if residual.starts_with('<') { "" } else { "= " };
                     let mut text = format!(
-                        "{}\n‖T(θ) − T_d‖ = {}",
+                        "{}\n‖T(θ) − T_d‖ {relation}{residual}",
                         joint_text(&self.elbow_robot, &s.theta),
-                        format::number(s.residual, 2)
                     );
                     if !s.within_limits {
                         text.push_str("  (outside the joint limits)");

@@ -1064,7 +1064,7 @@ impl PadenKahan {
                     value_row(
                         ui,
                         "FK residual ‖T(θ) − T_d‖",
-                        &format::number(sol.residual, 3),
+                        &format::residual(sol.residual),
                         "The forward kinematics of the six angles found, compared with the target \
                          (Frobenius norm): rounding only.",
                     );
