@@ -264,7 +264,11 @@ fn check_resolved_rate(
             "‖θ̇‖ = {} above ‖V‖/(2λ)",
             rr.theta_dot.norm()
         );
-    } else if !r.is_singular() {
+    } else if !r.is_singular() && r.condition_number() < 1e8 {
+        // Regular with room to spare: the SVD's σ are then accurate to ε·κ ≤ 2e-8 relative, so
+        // J J⁺ V = V to that accuracy. (Closer to the rank tolerance — κ up to 1e12 — a singular
+        // value is known only to ε σ₁ absolute, and J θ̇ may miss V by a visible fraction: that is
+        // what a near-singular configuration is, not an error of the solver.)
         prop_assert!(
             rr.residual.amax() <= 1e-9 * (1.0 + rr.max_joint_speed),
             "regular but residual {}",
