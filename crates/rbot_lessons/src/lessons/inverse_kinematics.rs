@@ -1094,7 +1094,14 @@ impl InverseKinematics {
                     value_row(
                         ui,
                         "FK check",
-                        &format!("tip within {} m", format::number(worst, 2)),
+                        &{
+                            let w = format::residual(worst);
+                            if w.starts_with('<') {
+                                format!("tip {w} m from the target")
+                            } else {
+                                format!("tip within {w} m")
+                            }
+                        },
                         "Each solution put back through the forward kinematics lands on the target.",
                     );
                 }

@@ -1097,7 +1097,7 @@ impl Manipulability3d {
                 value_row(
                     ui,
                     "‖V − J dθ/dt‖",
-                    &format::number(r.residual.norm(), 3),
+                    &format::residual(r.residual.norm()),
                     "The part of V that is not produced: 0 away from singularities without damping",
                 );
                 value_row(
