@@ -23,6 +23,7 @@ use nalgebra::DMatrix;
 
 pub mod serial;
 pub use serial::*;
+pub mod trig;
 
 /// The largest number of links a [`PlanarArm`] accepts (a bound on what a user can ask for).
 pub const MAX_PLANAR_LINKS: usize = 16;

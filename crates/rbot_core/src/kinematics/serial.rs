@@ -29,11 +29,12 @@
 //!
 //! The hot paths ([`poe_space`], [`poe_body`] and the Jacobians) allocate nothing but their result:
 //! the screw columns are read in place, an exactly unit `ω` (every preset's and every URDF revolute
-//! joint's) skips the normalisation, the sines and cosines of a chain are evaluated before the
-//! products (a libm call between two products makes the compiler spill the accumulated transform),
-//! the running product is kept as four padded columns (each product a sum of column multiples,
-//! which the compiler vectorises), and [`space_jacobian_into`] / [`body_jacobian_into`] fill a
-//! caller's `6 × n` matrix (for solvers that evaluate the Jacobian many times).
+//! joint's) skips the normalisation, the sines and cosines of a chain are evaluated together before
+//! the products, in SIMD lanes ([`super::trig::sin_cos_array`]), an `ω` along a coordinate axis
+//! (every preset's; see `Exp`) rotates only two columns of the running product, which is kept as
+//! four padded columns (each product a sum of column multiples, which the compiler vectorises),
+//! and [`space_jacobian_into`] / [`body_jacobian_into`] fill a caller's `6 × n` matrix (for solvers
+//! that evaluate the Jacobian many times). `benches/kinematics.rs` measures them against `k`.
 
 #![allow(
     clippy::inline_always,
@@ -43,6 +44,7 @@
 
 use nalgebra::{DVector, Matrix3, Matrix3xX, Matrix4, Matrix6xX, Vector3, Vector6};
 
+use super::trig;
 use crate::robot::{Robot, RobotError};
 use crate::se3;
 
@@ -94,7 +96,7 @@ impl Pose {
     /// The screw exponential `e^{[S]θ}` in closed form (see the module docs), for any screw `S`.
     #[inline]
     pub fn exp(s: &Vector6<f64>, theta: f64) -> Self {
-        Self::exp_slice(s.as_slice(), theta)
+        Self::exp_slice(s.as_slice(), theta).to_pose()
     }
 
     /// A tiny but non-zero rotation: the general formula with its small-angle series.
@@ -107,8 +109,8 @@ impl Pose {
 
     /// [`Self::exp`] of the screw `s = [ω; v]` given as six numbers (a column of a screw list).
     #[inline(always)]
-    fn exp_slice(s: &[f64], theta: f64) -> Self {
-        Self::exp_with(s, theta, screw_angle(s, theta).sin_cos())
+    fn exp_slice(s: &[f64], theta: f64) -> Exp {
+        Self::exp_with(s, theta, trig::sin_cos(screw_angle(s, theta)))
     }
 
     /// [`Self::exp_slice`] given `(sin φ, cos φ)` of `φ =` [`screw_angle`]`(s, θ)`.
@@ -117,33 +119,36 @@ impl Pose {
         clippy::float_cmp,
         reason = "an exactly unit ω skips the normalisation; any other norm takes the general path"
     )]
-    fn exp_with(s: &[f64], theta: f64, (sn, cs): (f64, f64)) -> Self {
+    fn exp_with(s: &[f64], theta: f64, (sn, cs): (f64, f64)) -> Exp {
         let (wx, wy, wz) = (s[0], s[1], s[2]);
         let (vx, vy, vz) = (s[3], s[4], s[5]);
         let n2 = wx * wx + wy * wy + wz * wz;
         if n2 == 0.0 {
-            return Self {
-                r: Matrix3::identity(),
-                p: Vector3::new(vx * theta, vy * theta, vz * theta),
-            };
+            return Exp::Translation([vx * theta, vy * theta, vz * theta]);
         }
         if n2 == 1.0 {
-            // k = ω, u = v, φ = θ.
-            return Self::exp_unit([wx, wy, wz], [vx, vy, vz], theta, sn, cs);
+            // k = ω, u = v, φ = θ; with two zero components the third is exactly ±1.
+            let u = [vx, vy, vz];
+            return match (wx == 0.0, wy == 0.0, wz == 0.0) {
+                (false, true, true) => Exp::aligned(0, wx, u, theta, sn, cs),
+                (true, false, true) => Exp::aligned(1, wy, u, theta, sn, cs),
+                (true, true, false) => Exp::aligned(2, wz, u, theta, sn, cs),
+                _ => Exp::General(Self::exp_unit([wx, wy, wz], u, theta, sn, cs)),
+            };
         }
         let wn = n2.sqrt();
         if wn < 1e-9 {
-            return Self::exp_tiny(s, theta);
+            return Exp::General(Self::exp_tiny(s, theta));
         }
         // k = ω/‖ω‖, u = v/‖ω‖, φ = ‖ω‖θ.
         let inv = 1.0 / wn;
-        Self::exp_unit(
+        Exp::General(Self::exp_unit(
             [wx * inv, wy * inv, wz * inv],
             [vx * inv, vy * inv, vz * inv],
             wn * theta,
             sn,
             cs,
-        )
+        ))
     }
 
     /// `R = I + sin φ [k] + (1 − cos φ)[k]²` and
@@ -198,6 +203,109 @@ impl Pose {
     }
 }
 
+/// One joint's exponential `e^{[S]θ}` in the form the product loops multiply fastest.
+///
+/// Most robots' screw axes point along a coordinate axis of the space (or body) frame — every
+/// preset's do, as do those of URDF files with axes such as `0 0 1` — and then the rotation touches
+/// only two columns of the running product. For `k = σ e_a` (`σ = ±1`, `(a, b, c)` a cyclic order of
+/// `(x, y, z)`) and `u = v` the module's formulas reduce to
+///
+/// ```text
+/// R e_a = e_a,   R e_b = cos θ e_b + σ sin θ e_c,   R e_c = −σ sin θ e_b + cos θ e_c,
+/// p_a = θ u_a,   p_b = sin θ u_b − σ (1 − cos θ) u_c,   p_c = sin θ u_c + σ (1 − cos θ) u_b,
+/// ```
+///
+/// so `T·e^{[S]θ}` costs twelve multiplications for the rotation instead of 27 (the same
+/// specialisation as pinocchio's `JointModelRevoluteX/Y/Z`). A pure translation (`ω = 0`) leaves
+/// the rotation alone. Everything else is a general [`Pose`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Exp {
+    /// A rotation about coordinate axis `axis` (0, 1, 2 for x, y, z) with `sin = s` (the sign `σ`
+    /// included) and `cos = c`, then the translation `p`.
+    Aligned {
+        axis: usize,
+        s: f64,
+        c: f64,
+        p: [f64; 3],
+    },
+    /// `R = I` and the translation `p` (a prismatic joint).
+    Translation([f64; 3]),
+    /// Any other exponential.
+    General(Pose),
+}
+
+impl Exp {
+    /// The exponential of the screw `[σ e_axis; u]` (unit `ω = σ e_axis`) at `θ`, given
+    /// `sin θ` and `cos θ` (see the type's docs).
+    #[inline(always)]
+    fn aligned(axis: usize, sigma: f64, u: [f64; 3], theta: f64, sn: f64, cs: f64) -> Self {
+        let (b, c) = ((axis + 1) % 3, (axis + 2) % 3);
+        let one_c = sigma * (1.0 - cs);
+        let mut p = [0.0; 3];
+        p[axis] = theta * u[axis];
+        p[b] = sn * u[b] - one_c * u[c];
+        p[c] = sn * u[c] + one_c * u[b];
+        Self::Aligned {
+            axis,
+            s: sigma * sn,
+            c: cs,
+            p,
+        }
+    }
+
+    /// As a rotation–translation pair.
+    fn to_pose(self) -> Pose {
+        match self {
+            Self::Aligned { axis, s, c, p } => {
+                let (b, cc) = ((axis + 1) % 3, (axis + 2) % 3);
+                let mut r = Matrix3::zeros();
+                r[(axis, axis)] = 1.0;
+                r[(b, b)] = c;
+                r[(cc, cc)] = c;
+                r[(cc, b)] = s;
+                r[(b, cc)] = -s;
+                Pose {
+                    r,
+                    p: Vector3::from(p),
+                }
+            }
+            Self::Translation(p) => Pose {
+                r: Matrix3::identity(),
+                p: Vector3::from(p),
+            },
+            Self::General(pose) => pose,
+        }
+    }
+
+    /// The inverse `(Rᵀ, −Rᵀp)`.
+    #[inline(always)]
+    fn inverse(&self) -> Self {
+        match *self {
+            Self::Aligned { axis, s, c, p } => {
+                let (b, cc) = ((axis + 1) % 3, (axis + 2) % 3);
+                let mut q = [0.0; 3];
+                q[axis] = -p[axis];
+                q[b] = -(c * p[b] + s * p[cc]);
+                q[cc] = -(c * p[cc] - s * p[b]);
+                Self::Aligned {
+                    axis,
+                    s: -s,
+                    c,
+                    p: q,
+                }
+            }
+            Self::Translation(p) => Self::Translation([-p[0], -p[1], -p[2]]),
+            Self::General(e) => {
+                let rt = e.r.transpose();
+                Self::General(Pose {
+                    r: rt,
+                    p: -(rt * e.p),
+                })
+            }
+        }
+    }
+}
+
 /// The accumulator of the PoE loops: the columns of `[R p]`, each padded to four lanes, so that
 /// every product is a sum of multiples of columns (which the compiler turns into SIMD lanes). The
 /// sums are taken in the same order as in [`Pose::compose`], so the values are the same.
@@ -205,6 +313,13 @@ impl Pose {
 struct Frame([[f64; 4]; 4]);
 
 impl Frame {
+    const IDENTITY: Self = Self([
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0],
+    ]);
+
     #[inline(always)]
     fn from_pose(t: &Pose) -> Self {
         let (r, p) = (&t.r, &t.p);
@@ -239,12 +354,66 @@ impl Frame {
         ])
     }
 
+    /// `self · e` for an exponential in any of its forms.
+    #[inline(always)]
+    fn mul_exp(&self, e: &Exp) -> Self {
+        match e {
+            Exp::Aligned { axis: 0, s, c, p } => self.mul_aligned::<0, 1, 2>(*s, *c, p),
+            Exp::Aligned { axis: 1, s, c, p } => self.mul_aligned::<1, 2, 0>(*s, *c, p),
+            Exp::Aligned { s, c, p, .. } => self.mul_aligned::<2, 0, 1>(*s, *c, p),
+            Exp::Translation(p) => {
+                let mut out = *self;
+                out.0[3] = self.translate(p);
+                out
+            }
+            Exp::General(pose) => self.mul(pose),
+        }
+    }
+
+    /// `R p + t`.
+    #[inline(always)]
+    fn translate(&self, p: &[f64; 3]) -> [f64; 4] {
+        let mut out = self.rotate(p[0], p[1], p[2]);
+        for (o, t) in out.iter_mut().zip(self.0[3]) {
+            *o += t;
+        }
+        out
+    }
+
+    /// `self · [[Rot(e_A, φ), p], [0, 1]]` with `sin φ = s`, `cos φ = c` and `(A, B, C)` cyclic.
+    #[inline(always)]
+    fn mul_aligned<const A: usize, const B: usize, const C: usize>(
+        &self,
+        s: f64,
+        c: f64,
+        p: &[f64; 3],
+    ) -> Self {
+        let cols = &self.0;
+        let mut out = *self;
+        out.0[B] = std::array::from_fn(|i| c * cols[B][i] + s * cols[C][i]);
+        out.0[C] = std::array::from_fn(|i| c * cols[C][i] - s * cols[B][i]);
+        out.0[3] = self.translate(p);
+        out
+    }
+
     /// `Ad_T S = [Rω; Rv + p × Rω]` for the screw given as six numbers.
     #[inline(always)]
+    #[allow(
+        clippy::float_cmp,
+        reason = "an ω along a coordinate axis (exact zeros elsewhere) picks one column of R"
+    )]
     fn adjoint_apply(&self, s: &[f64]) -> [f64; 6] {
-        let w = self.rotate(s[0], s[1], s[2]);
+        // Rω is ω_a times column a when ω is along axis a: the same numbers as the full product,
+        // whose other two terms are zeros.
+        let c = &self.0;
+        let w = match (s[0] == 0.0, s[1] == 0.0, s[2] == 0.0) {
+            (false, true, true) => c[0].map(|x| x * s[0]),
+            (true, false, true) => c[1].map(|x| x * s[1]),
+            (true, true, false) => c[2].map(|x| x * s[2]),
+            _ => self.rotate(s[0], s[1], s[2]),
+        };
         let v = self.rotate(s[3], s[4], s[5]);
-        let p = &self.0[3];
+        let p = &c[3];
         [
             w[0],
             w[1],
@@ -282,8 +451,9 @@ fn screw_angle(s: &[f64], theta: f64) -> f64 {
 
 /// Joints whose sines and cosines are evaluated together, before the products that use them: a
 /// libm call inside the product loop makes the compiler save and restore the whole accumulator
-/// around every call.
-const TRIG_BATCH: usize = 16;
+/// around every call, and [`trig::sin_cos_array`] evaluates a batch in SIMD lanes (eight covers
+/// every preset in one batch; longer chains take several).
+const TRIG_BATCH: usize = 8;
 
 /// `(sin φᵢ, cos φᵢ)` for `φᵢ =` [`screw_angle`]`(Sᵢ, sign · θᵢ)`, `i ∈ range` (at most
 /// [`TRIG_BATCH`] joints), at index `i − range.start`.
@@ -294,11 +464,11 @@ fn batch_sin_cos(
     range: std::ops::Range<usize>,
     sign: f64,
 ) -> [(f64, f64); TRIG_BATCH] {
-    let mut out = [(0.0, 1.0); TRIG_BATCH];
-    for (o, i) in out.iter_mut().zip(range) {
-        *o = screw_angle(screw(screws, i), sign * theta[i]).sin_cos();
+    let mut phi = [0.0; TRIG_BATCH];
+    for (o, i) in phi.iter_mut().zip(range) {
+        *o = screw_angle(screw(screws, i), sign * theta[i]);
     }
-    out
+    trig::sin_cos_array(&phi)
 }
 
 /// `e^{[Sᵢ] sign·θᵢ}` for `i ∈ joints`, in increasing order (`forward`) or in decreasing order,
@@ -310,7 +480,7 @@ fn for_each_exp(
     joints: std::ops::Range<usize>,
     sign: f64,
     forward: bool,
-    mut f: impl FnMut(usize, Pose),
+    mut f: impl FnMut(usize, Exp),
 ) {
     let (lo, hi) = (joints.start, joints.end.max(joints.start));
     let mut done = 0;
@@ -351,13 +521,9 @@ fn screw(screws: &Matrix6xX<f64>, i: usize) -> &[f64] {
 /// If `theta` has more entries than `slist` has columns (a programming error; [`fk_space`] checks
 /// user input first).
 pub fn poe_space(m: &Matrix4<f64>, slist: &Matrix6xX<f64>, theta: &DVector<f64>) -> Matrix4<f64> {
-    let mut t = Frame::from_pose(&Pose::identity());
-    for_each_exp(slist, theta, 0..theta.len(), 1.0, true, |i, e| {
-        t = if i == 0 {
-            Frame::from_pose(&e)
-        } else {
-            t.mul(&e)
-        };
+    let mut t = Frame::IDENTITY;
+    for_each_exp(slist, theta, 0..theta.len(), 1.0, true, |_, e| {
+        t = t.mul_exp(&e);
     });
     t.mul(&Pose::from_matrix(m)).to_matrix()
 }
@@ -369,7 +535,7 @@ pub fn poe_space(m: &Matrix4<f64>, slist: &Matrix6xX<f64>, theta: &DVector<f64>)
 pub fn poe_body(m: &Matrix4<f64>, blist: &Matrix6xX<f64>, theta: &DVector<f64>) -> Matrix4<f64> {
     let mut t = Frame::from_pose(&Pose::from_matrix(m));
     for_each_exp(blist, theta, 0..theta.len(), 1.0, true, |_, e| {
-        t = t.mul(&e);
+        t = t.mul_exp(&e);
     });
     t.to_matrix()
 }
@@ -403,13 +569,9 @@ pub fn space_jacobian_into(slist: &Matrix6xX<f64>, theta: &DVector<f64>, j: &mut
     out[..6].copy_from_slice(screw(slist, 0));
     // Joints counted from 0: once the exponentials of joints 0 to i are multiplied, column i + 1 is
     // the adjoint of that product applied to screw i + 1.
-    let mut t = Frame::from_pose(&Pose::identity());
+    let mut t = Frame::IDENTITY;
     for_each_exp(slist, theta, 0..n - 1, 1.0, true, |i, e| {
-        t = if i == 0 {
-            Frame::from_pose(&e)
-        } else {
-            t.mul(&e)
-        };
+        t = t.mul_exp(&e);
         out[6 * (i + 1)..6 * (i + 2)].copy_from_slice(&t.adjoint_apply(screw(slist, i + 1)));
     });
 }
@@ -442,13 +604,9 @@ pub fn body_jacobian_into(blist: &Matrix6xX<f64>, theta: &DVector<f64>, j: &mut 
     out[6 * (n - 1)..].copy_from_slice(screw(blist, n - 1));
     // Joints counted from 0: once the exponentials e^{−[B]θ} of joints n − 1 down to i are
     // multiplied, column i − 1 is the adjoint of that product applied to screw i − 1.
-    let mut t = Frame::from_pose(&Pose::identity());
+    let mut t = Frame::IDENTITY;
     for_each_exp(blist, theta, 1..n, -1.0, false, |i, e| {
-        t = if i + 1 == n {
-            Frame::from_pose(&e)
-        } else {
-            t.mul(&e)
-        };
+        t = t.mul_exp(&e);
         out[6 * (i - 1)..6 * i].copy_from_slice(&t.adjoint_apply(screw(blist, i - 1)));
     });
 }
@@ -461,7 +619,7 @@ pub fn body_jacobian_into(blist: &Matrix6xX<f64>, theta: &DVector<f64>, j: &mut 
 /// `e^{−[Bᵢ]θᵢ}`), without evaluating a sine twice. Reusing one value keeps its buffer.
 #[derive(Clone, Debug, Default)]
 pub struct ChainExps {
-    exps: Vec<Pose>,
+    exps: Vec<Exp>,
 }
 
 impl ChainExps {
@@ -479,9 +637,9 @@ impl ChainExps {
 
     /// `E₁⋯Eₙ M` (the space form, for a list of space screws).
     pub fn fk_space(&self, m: &Matrix4<f64>) -> Matrix4<f64> {
-        let mut t = Frame::from_pose(&Pose::identity());
+        let mut t = Frame::IDENTITY;
         for e in &self.exps {
-            t = t.mul(e);
+            t = t.mul_exp(e);
         }
         t.mul(&Pose::from_matrix(m)).to_matrix()
     }
@@ -490,7 +648,7 @@ impl ChainExps {
     pub fn fk_body(&self, m: &Matrix4<f64>) -> Matrix4<f64> {
         let mut t = Frame::from_pose(&Pose::from_matrix(m));
         for e in &self.exps {
-            t = t.mul(e);
+            t = t.mul_exp(e);
         }
         t.to_matrix()
     }
@@ -509,9 +667,9 @@ impl ChainExps {
         }
         let out = j.as_mut_slice();
         out[..6].copy_from_slice(screw(slist, 0));
-        let mut t = Frame::from_pose(&Pose::identity());
+        let mut t = Frame::IDENTITY;
         for i in 0..n - 1 {
-            t = t.mul(&self.exps[i]);
+            t = t.mul_exp(&self.exps[i]);
             out[6 * (i + 1)..6 * (i + 2)].copy_from_slice(&t.adjoint_apply(screw(slist, i + 1)));
         }
     }
@@ -530,15 +688,9 @@ impl ChainExps {
         }
         let out = j.as_mut_slice();
         out[6 * (n - 1)..].copy_from_slice(screw(blist, n - 1));
-        let mut t = Frame::from_pose(&Pose::identity());
+        let mut t = Frame::IDENTITY;
         for i in (1..n).rev() {
-            let e = &self.exps[i];
-            let rt = e.r.transpose();
-            let inverse = Pose {
-                r: rt,
-                p: -(rt * e.p),
-            };
-            t = t.mul(&inverse);
+            t = t.mul_exp(&self.exps[i].inverse());
             out[6 * (i - 1)..6 * i].copy_from_slice(&t.adjoint_apply(screw(blist, i - 1)));
         }
     }
@@ -704,4 +856,80 @@ pub fn body_factors(robot: &Robot, theta: &DVector<f64>) -> Result<Vec<Matrix4<f
     Ok((0..robot.dof())
         .map(|i| Pose::exp(&column(robot.body_screws(), i), theta[i]).to_matrix())
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    /// Screws `[σ e_a; v]` along every coordinate axis with both signs, with a `v` that has a
+    /// pitch component (`v · ω ≠ 0`), a zero pitch and a pure `ω`; and nearby general screws.
+    fn screws() -> Vec<Vector6<f64>> {
+        let mut out = Vec::new();
+        for a in 0..3 {
+            for sigma in [1.0, -1.0] {
+                for v in [[0.3, -1.2, 0.7], [0.0, 0.0, 0.0], [-2.0, 0.5, 0.0]] {
+                    let mut s = Vector6::zeros();
+                    s[a] = sigma;
+                    s.fixed_rows_mut::<3>(3).copy_from_slice(&v);
+                    out.push(s);
+                }
+            }
+        }
+        out.push(Vector6::new(0.6, 0.0, 0.8, 0.1, 0.2, 0.3));
+        out.push(Vector6::new(0.0, 0.0, 0.0, 0.0, 0.6, -0.8));
+        out.push(Vector6::new(0.0, 0.0, 2.0, 1.0, 0.0, 0.5));
+        out
+    }
+
+    #[test]
+    fn every_form_of_the_exponential_is_the_matrix_exponential() {
+        for s in screws() {
+            for theta in [0.0, 0.4, -1.3, 3.0, -7.5] {
+                let e = Pose::exp_slice(s.as_slice(), theta);
+                let expected = se3::exp(&(s * theta));
+                let got = e.to_pose().to_matrix();
+                assert!((got - expected).norm() < 1e-13, "{e:?} vs {expected}");
+                let inverse = e.inverse().to_pose().to_matrix();
+                assert!((inverse * expected - Matrix4::identity()).norm() < 1e-13);
+                // Multiplying in the specialised form equals the general product.
+                let t = Frame::from_pose(&Pose::exp(
+                    &Vector6::new(0.2, -0.5, 0.4, 1.0, 2.0, -3.0),
+                    0.9,
+                ));
+                let a = t.mul_exp(&e).to_matrix();
+                let b = t.mul(&e.to_pose()).to_matrix();
+                assert!((a - b).norm() < 1e-13, "{a} vs {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn coordinate_axes_take_the_aligned_form_and_others_do_not() {
+        let kind = |s: Vector6<f64>| match Pose::exp_slice(s.as_slice(), 0.5) {
+            Exp::Aligned { axis, .. } => format!("aligned {axis}"),
+            Exp::Translation(_) => "translation".to_owned(),
+            Exp::General(_) => "general".to_owned(),
+        };
+        assert_eq!(
+            kind(Vector6::new(0.0, -1.0, 0.0, 1.0, 0.0, 0.0)),
+            "aligned 1"
+        );
+        assert_eq!(
+            kind(Vector6::new(0.0, 0.0, 1.0, 0.0, 0.0, 0.0)),
+            "aligned 2"
+        );
+        assert_eq!(
+            kind(Vector6::new(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0)),
+            "aligned 0"
+        );
+        assert_eq!(
+            kind(Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0)),
+            "translation"
+        );
+        assert_eq!(kind(Vector6::new(0.6, 0.0, 0.8, 0.0, 0.0, 0.0)), "general");
+        assert_eq!(kind(Vector6::new(0.0, 0.0, 2.0, 0.0, 0.0, 0.0)), "general");
+    }
 }
