@@ -33,11 +33,21 @@ const PLANNING_BASELINE: &str = "pathfinding_astar_1000";
 const CSPACE_WORKLOAD: &str = "cspace_256";
 
 /// One kinematics kernel: rbot_core's criterion id (also the wasm workload's name), the `k`
-/// baseline's id (native only) and the goal on the ratio rbot_core / `k` (native, same run).
+/// baseline's id (native only) and its goal.
 struct KinematicsKernel {
     name: &'static str,
     baseline: Option<&'static str>,
-    max_ratio: Option<f64>,
+    goal: KernelGoal,
+}
+
+/// What a kinematics kernel is held to.
+enum KernelGoal {
+    /// rbot_core / `k` at most this (native, same run).
+    RatioToK(f64),
+    /// Under [`LESSON_UPDATE_WASM_GOAL_NS`] in wasm (opt-level 3).
+    LessonUpdate,
+    /// Reported for comparison only (the issue names no goal for it).
+    Informational,
 }
 
 /// The kinematics kernels, criterion ids in the group `kinematics` (as in kinematics_workloads.rs
@@ -46,37 +56,47 @@ const KINEMATICS_KERNELS: &[KinematicsKernel] = &[
     KinematicsKernel {
         name: "fk_ur5",
         baseline: Some("k_fk_ur5"),
-        max_ratio: Some(0.6),
+        goal: KernelGoal::RatioToK(0.6),
     },
     KinematicsKernel {
         name: "fk_panda",
         baseline: Some("k_fk_panda"),
-        max_ratio: Some(0.6),
+        goal: KernelGoal::RatioToK(0.6),
     },
     KinematicsKernel {
         name: "jacobian_ur5",
         baseline: Some("k_jacobian_ur5"),
-        max_ratio: Some(0.2),
+        goal: KernelGoal::RatioToK(0.2),
     },
     KinematicsKernel {
         name: "jacobian_panda",
         baseline: Some("k_jacobian_panda"),
-        max_ratio: Some(0.2),
+        goal: KernelGoal::RatioToK(0.2),
     },
     KinematicsKernel {
         name: "ik_ur5",
         baseline: Some("k_ik_ur5"),
-        max_ratio: Some(0.4),
+        goal: KernelGoal::RatioToK(0.4),
     },
     KinematicsKernel {
         name: "ik_panda",
         baseline: Some("k_ik_panda"),
-        max_ratio: Some(0.4),
+        goal: KernelGoal::RatioToK(0.4),
+    },
+    KinematicsKernel {
+        name: "fk_ur5_tilted",
+        baseline: Some("k_fk_ur5"),
+        goal: KernelGoal::Informational,
+    },
+    KinematicsKernel {
+        name: "jacobian_ur5_tilted",
+        baseline: Some("k_jacobian_ur5"),
+        goal: KernelGoal::Informational,
     },
     KinematicsKernel {
         name: "lesson_update_panda",
         baseline: None,
-        max_ratio: None,
+        goal: KernelGoal::LessonUpdate,
     },
 ];
 
@@ -344,19 +364,20 @@ fn print_kinematics_tables(opt3: &[(String, f64)], optz: &[(String, f64)]) -> Re
             (Some(w), Some(n)) if n > 0.0 => Some(w / n),
             _ => None,
         };
-        let goal = match kernel.max_ratio {
-            Some(max) => {
+        let goal = match kernel.goal {
+            KernelGoal::RatioToK(max) => {
                 let ok = match (native, baseline) {
                     (Some(a), Some(b)) if b > 0.0 => Some(a / b <= max),
                     _ => None,
                 };
                 format!("≤ {max:.1}× k: {}", met(ok))
             }
-            None => format!(
+            KernelGoal::LessonUpdate => format!(
                 "< {} in wasm: {}",
                 fmt_time(Some(LESSON_UPDATE_WASM_GOAL_NS)),
                 met(wasm.map(|w| w < LESSON_UPDATE_WASM_GOAL_NS))
             ),
+            KernelGoal::Informational => "– (general axes, vs k's UR5)".to_owned(),
         };
         println!(
             "| {} | {} | {} | {} | {goal} | {} | {} ({}) | {} |",

@@ -160,6 +160,32 @@ mod native {
         );
     }
 
+    /// Checks that the tilted UR5 is the UR5 moved rigidly: `T' = B T` and `J' = Ad_B J` for its
+    /// base rotation `B`, so that its workloads do the same work by the general path.
+    fn check_tilted(ur5: &RobotInputs, tilted: &RobotInputs) {
+        let base = tilted.robot.home() * se3::inverse(ur5.robot.home());
+        for q in &ur5.configurations {
+            let t = fk_space(&ur5.robot, q).expect("a valid configuration");
+            let tt = fk_space(&tilted.robot, q).expect("a valid configuration");
+            assert!((tt - base * t).abs().max() < 1e-12, "tilted FK at {q}");
+            let j = jacobian_space(&ur5.robot, q).expect("a valid configuration");
+            let jt = jacobian_space(&tilted.robot, q).expect("a valid configuration");
+            assert!(
+                (jt - se3::adjoint(&base) * j).abs().max() < 1e-12,
+                "tilted Jacobian at {q}"
+            );
+        }
+        let general = (0..tilted.robot.dof()).all(|i| {
+            tilted
+                .robot
+                .space_screw(i)
+                .fixed_rows::<3>(0)
+                .iter()
+                .all(|x| *x != 0.0)
+        });
+        assert!(general, "no tilted axis may lie in a coordinate plane");
+    }
+
     /// Checks that both solvers solve every nearby IK problem of the timed workloads.
     fn check_ik(name: &str, ours: &RobotInputs, theirs: &KArm) {
         let solver = k_solver();
@@ -373,6 +399,7 @@ mod native {
         let panda = KArm::load("panda.urdf");
         check_agreement("ur5", &inputs.ur5, &ur5);
         check_agreement("panda", &inputs.panda, &panda);
+        check_tilted(&inputs.ur5, &inputs.ur5_tilted);
         check_ik("ur5", &inputs.ur5, &ur5);
         check_ik("panda", &inputs.panda, &panda);
 

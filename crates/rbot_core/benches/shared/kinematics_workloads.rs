@@ -19,11 +19,11 @@
 
 use std::hint::black_box;
 
-use nalgebra::{DVector, Matrix4};
+use nalgebra::{DVector, Matrix4, Vector3};
 use rbot_core::ik::{ErrorFrame, IkOptions, newton_raphson};
 use rbot_core::kinematics::{chain_state, fk_space, jacobian_space};
 use rbot_core::manipulability::{JacobianFrame, ellipsoid_mesh, spatial_report};
-use rbot_core::robot::{Robot, presets};
+use rbot_core::robot::{Joint, Robot, presets};
 
 /// Number of distinct configurations (and IK problems) cycled through per robot.
 pub const INPUTS: usize = 16;
@@ -127,6 +127,9 @@ pub struct KinematicsInputs {
     pub ur5: RobotInputs,
     /// The Panda preset and its inputs.
     pub panda: RobotInputs,
+    /// The UR5 with its base tilted by [`tilted`] (no joint axis along a coordinate axis, so the
+    /// kernels take their general path) and its inputs.
+    pub ur5_tilted: RobotInputs,
 }
 
 impl KinematicsInputs {
@@ -135,6 +138,7 @@ impl KinematicsInputs {
         Self {
             ur5: RobotInputs::new(presets::ur5()),
             panda: RobotInputs::new(presets::panda()),
+            ur5_tilted: RobotInputs::new(tilted(&presets::ur5())),
         }
     }
 }
@@ -143,6 +147,36 @@ impl Default for KinematicsInputs {
     fn default() -> Self {
         Self::new()
     }
+}
+
+/// `robot` mounted on a base turned by 0.7 rad about `(1, 2, 3)/√14`: screws `[Rω; Rv]`, home
+/// `[R 0; 0 1] M`, joint points `R q` (the same limits). The same arm, so the same amount of work
+/// for `k`, whose joints are general axis–angle rotations whatever their direction; for rbot_core
+/// every joint exponential becomes a general one (no axis along x, y or z).
+pub fn tilted(robot: &Robot) -> Robot {
+    let r = rbot_core::robot::rotation_about(&Vector3::new(1.0, 2.0, 3.0).normalize(), 0.7);
+    let base = rbot_core::se3::from_parts(&r, &Vector3::zeros());
+    let mut screws = robot.space_screws().clone();
+    for mut c in screws.column_iter_mut() {
+        let (w, v) = (r * c.fixed_rows::<3>(0), r * c.fixed_rows::<3>(3));
+        c.fixed_rows_mut::<3>(0).copy_from(&w);
+        c.fixed_rows_mut::<3>(3).copy_from(&v);
+    }
+    let joints = robot
+        .joints()
+        .iter()
+        .map(|j| Joint {
+            point: r * j.point,
+            ..j.clone()
+        })
+        .collect();
+    Robot::new(
+        format!("{} (tilted base)", robot.name()),
+        joints,
+        screws,
+        base * robot.home(),
+    )
+    .expect("a rigidly moved valid robot is valid")
 }
 
 /// One FK call: the tool's x coordinate (NaN on error).
@@ -198,7 +232,7 @@ pub struct KinematicsWorkload {
 }
 
 /// The kinematics workloads (the `k` baselines are native-only, in `benches/kinematics.rs`).
-pub const KINEMATICS_WORKLOADS: [KinematicsWorkload; 7] = [
+pub const KINEMATICS_WORKLOADS: [KinematicsWorkload; 9] = [
     KinematicsWorkload {
         name: "fk_ur5",
         run: |x, i| {
@@ -233,6 +267,18 @@ pub const KINEMATICS_WORKLOADS: [KinematicsWorkload; 7] = [
         name: "ik_panda",
         run: |x, i| {
             black_box(ik(&x.panda, i));
+        },
+    },
+    KinematicsWorkload {
+        name: "fk_ur5_tilted",
+        run: |x, i| {
+            black_box(fk(&x.ur5_tilted, i));
+        },
+    },
+    KinematicsWorkload {
+        name: "jacobian_ur5_tilted",
+        run: |x, i| {
+            black_box(jacobian(&x.ur5_tilted, i));
         },
     },
     KinematicsWorkload {
