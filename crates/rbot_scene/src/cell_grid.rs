@@ -4,7 +4,11 @@
 //! Cell `(row, col)` covers the world square `x ∈ [col, col + 1]`, `y ∈ [−(row + 1), −row]`: row 0 is at
 //! the top, as in the grid text a student types, and one cell is one world unit. The colours are
 //! uploaded as a texture (nearest filtering, so cells stay sharp at any zoom) only when the caller's
-//! `version` changes, so a 1000 × 1000 grid costs one quad per frame, not a million rectangles.
+//! `version` changes, so a 1000 × 1000 grid costs one quad per frame, not a million rectangles. When
+//! the version moved on by one and the caller said which cells changed since the previous version
+//! ([`CellColors::begin_changes`], then [`CellColors::set`]), only the band of rows they span is
+//! uploaded (a search that touches a few hundred cells per frame on a 500 × 500 grid sends a few
+//! rows, not the whole megabyte).
 //!
 //! The primary button (or one finger) paints: [`CellGridResponse::painted`] lists every cell the
 //! pointer crossed this frame, in order and without gaps even for fast strokes. The middle and
@@ -19,15 +23,28 @@ use crate::view2d::{Camera2d, Painter2d, View2d};
 /// side on the web).
 pub const MAX_SIDE: usize = 2048;
 
-/// The colours of a `rows × cols` grid, row-major (row 0 first).
-#[derive(Clone, Debug, PartialEq)]
+/// The colours of a `rows × cols` grid, row-major (row 0 first), and the rows changed since
+/// [`Self::begin_changes`] (for partial texture uploads; not part of equality).
+#[derive(Clone, Debug)]
 pub struct CellColors {
     /// Number of rows.
     pub rows: usize,
     /// Number of columns.
     pub cols: usize,
-    /// `rows × cols` colours, row-major.
+    /// `rows × cols` colours, row-major. Writing here directly is not tracked: the next upload
+    /// of a changed version is then a full one only if [`Self::begin_changes`] was not called.
     pub colors: Vec<Color32>,
+    /// First and last row changed since [`Self::begin_changes`]; `None` when untracked (a full
+    /// upload) or nothing changed.
+    changed: Option<(usize, usize)>,
+    /// Whether changes are tracked since [`Self::begin_changes`].
+    tracking: bool,
+}
+
+impl PartialEq for CellColors {
+    fn eq(&self, other: &Self) -> bool {
+        (self.rows, self.cols) == (other.rows, other.cols) && self.colors == other.colors
+    }
 }
 
 impl CellColors {
@@ -38,13 +55,35 @@ impl CellColors {
             rows,
             cols,
             colors: vec![color; rows * cols],
+            changed: None,
+            tracking: false,
         }
+    }
+
+    /// Starts a new version: from now on [`Self::set`] records which rows change, so that a
+    /// [`CellGrid`] showing the previous version uploads only those rows. Call it once per version,
+    /// before its changes.
+    pub fn begin_changes(&mut self) {
+        self.changed = None;
+        self.tracking = true;
+    }
+
+    /// The rows changed since [`Self::begin_changes`] as `(first, last)`, or `None` if changes
+    /// are not tracked or none was made.
+    pub fn changed_rows(&self) -> Option<(usize, usize)> {
+        if self.tracking { self.changed } else { None }
     }
 
     /// Sets the colour of one cell (ignored outside the grid).
     pub fn set(&mut self, row: usize, col: usize, color: Color32) {
         if row < self.rows && col < self.cols {
             self.colors[row * self.cols + col] = color;
+            if self.tracking {
+                self.changed = Some(match self.changed {
+                    Some((lo, hi)) => (lo.min(row), hi.max(row)),
+                    None => (row, row),
+                });
+            }
         }
     }
 
@@ -131,8 +170,21 @@ pub fn cells_on_segment(a: Vec2, b: Vec2, rows: usize, cols: usize) -> Vec<(usiz
     out
 }
 
+/// What a [`CellGrid`] sent to the GPU this frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Upload {
+    /// Nothing: the texture already showed this version (or the tracked change was empty).
+    Nothing,
+    /// Rows `first ..= last` only (a tracked change since the previous version).
+    Rows(usize, usize),
+    /// The whole grid.
+    Full,
+}
+
 /// What happened in a [`CellGrid`] this frame.
 pub struct CellGridResponse {
+    /// What was uploaded to show this version.
+    pub upload: Upload,
     /// The egui response of the view.
     pub response: egui::Response,
     /// The cell under the pointer.
@@ -195,35 +247,7 @@ impl<'a> CellGrid<'a> {
             size,
         } = self;
         let id = ui.make_persistent_id(id_salt);
-        let key = id.with("texture");
-        let cached: Option<CachedTexture> = ui.data(|d| d.get_temp(key));
-        let handle = match cached {
-            Some(c) if c.version == version => c.handle,
-            other => {
-                let image = ColorImage::new([cells.cols, cells.rows], cells.colors.clone());
-                let handle = match other {
-                    Some(mut c) => {
-                        c.handle.set(image, TextureOptions::NEAREST);
-                        c.handle
-                    }
-                    None => ui.ctx().load_texture(
-                        format!("rbot_cell_grid_{id:?}"),
-                        image,
-                        TextureOptions::NEAREST,
-                    ),
-                };
-                ui.data_mut(|d| {
-                    d.insert_temp(
-                        key,
-                        CachedTexture {
-                            version,
-                            handle: handle.clone(),
-                        },
-                    );
-                });
-                handle
-            }
-        };
+        let (handle, upload) = texture(ui, id, cells, version);
         let (rows, cols) = (cells.rows, cells.cols);
         let last_key = id.with("last_pointer");
         let (view, (hovered, painted, stroke_started, result)) = View2d::new(camera, home)
@@ -272,6 +296,7 @@ impl<'a> CellGrid<'a> {
             });
         (
             CellGridResponse {
+                upload,
                 response: view.response,
                 hovered,
                 painted,
@@ -281,6 +306,62 @@ impl<'a> CellGrid<'a> {
             result,
         )
     }
+}
+
+/// The texture of the grid view `id` showing `cells` at `version`: unchanged, updated in the band
+/// of rows changed since the previous version, or uploaded whole (see the module docs).
+fn texture(ui: &Ui, id: egui::Id, cells: &CellColors, version: u64) -> (TextureHandle, Upload) {
+    let key = id.with("texture");
+    let cached: Option<CachedTexture> = ui.data(|d| d.get_temp(key));
+    let same_size = |c: &CachedTexture| c.handle.size() == [cells.cols, cells.rows];
+    let mut upload = Upload::Full;
+    let handle = match cached {
+        Some(c) if c.version == version => {
+            upload = Upload::Nothing;
+            c.handle
+        }
+        // The previous version is on the GPU and the caller knows which rows changed since:
+        // upload that band only (nothing at all if no cell changed).
+        Some(mut c) if c.version.wrapping_add(1) == version && same_size(&c) && cells.tracking => {
+            upload = Upload::Nothing;
+            if let Some((lo, hi)) = cells.changed {
+                let band = cells.colors[lo * cells.cols..(hi + 1) * cells.cols].to_vec();
+                let image = ColorImage::new([cells.cols, hi + 1 - lo], band);
+                c.handle
+                    .set_partial([0, lo], image, TextureOptions::NEAREST);
+                upload = Upload::Rows(lo, hi);
+            }
+            c.version = version;
+            let handle = c.handle.clone();
+            ui.data_mut(|d| d.insert_temp(key, c));
+            handle
+        }
+        other => {
+            let image = ColorImage::new([cells.cols, cells.rows], cells.colors.clone());
+            let handle = match other {
+                Some(mut c) => {
+                    c.handle.set(image, TextureOptions::NEAREST);
+                    c.handle
+                }
+                None => ui.ctx().load_texture(
+                    format!("rbot_cell_grid_{id:?}"),
+                    image,
+                    TextureOptions::NEAREST,
+                ),
+            };
+            ui.data_mut(|d| {
+                d.insert_temp(
+                    key,
+                    CachedTexture {
+                        version,
+                        handle: handle.clone(),
+                    },
+                );
+            });
+            handle
+        }
+    };
+    (handle, upload)
 }
 
 #[cfg(test)]

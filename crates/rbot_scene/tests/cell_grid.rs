@@ -4,7 +4,7 @@
 
 use egui::Color32;
 use rbot_scene::Camera2d;
-use rbot_scene::cell_grid::{CellColors, CellGrid, cell_center, fit_camera_in};
+use rbot_scene::cell_grid::{CellColors, CellGrid, Upload, cell_center, fit_camera_in};
 use rbot_test_support::{drag, harness_builder};
 
 const ROWS: usize = 12;
@@ -24,6 +24,7 @@ struct State {
     painted: Vec<(usize, usize)>,
     strokes: usize,
     screen_of: Vec<egui::Pos2>,
+    upload: Option<Upload>,
 }
 
 fn initial() -> CellColors {
@@ -57,6 +58,7 @@ fn harness() -> egui_kittest::Harness<'static, State> {
                             .to_vec()
                     });
                 s.hovered = r.hovered;
+                s.upload = Some(r.upload);
                 if r.stroke_started {
                     s.strokes += 1;
                 }
@@ -76,6 +78,7 @@ fn harness() -> egui_kittest::Harness<'static, State> {
             painted: Vec::new(),
             strokes: 0,
             screen_of: Vec::new(),
+            upload: None,
         },
     )
 }
@@ -153,4 +156,55 @@ fn a_secondary_drag_pans_instead_of_painting() {
         "the view panned: {:?}",
         s.camera
     );
+}
+
+#[test]
+fn a_tracked_change_uploads_only_its_rows_and_looks_like_a_full_upload() {
+    let mut h = harness();
+    h.run();
+    h.run();
+    let red = Color32::from_rgb(230, 60, 60);
+    let blue = Color32::from_rgb(60, 90, 230);
+    {
+        let s = h.state_mut();
+        s.cells.begin_changes();
+        s.cells.set(3, 2, red);
+        s.cells.set(8, 15, blue);
+        assert_eq!(s.cells.changed_rows(), Some((3, 8)));
+        s.version += 1;
+    }
+    // One frame (run() would go on until nothing changes, and report the last frame's output).
+    h.step();
+    assert_eq!(h.state().upload, Some(Upload::Rows(3, 8)));
+    let incremental = h.render().expect("render");
+    // The same colours uploaded whole by a fresh view give the same picture ...
+    let mut fresh = harness();
+    fresh.state_mut().cells = h.state().cells.clone();
+    fresh.state_mut().version = 100;
+    fresh.step();
+    assert_eq!(fresh.state().upload, Some(Upload::Full));
+    fresh.run();
+    assert_eq!(
+        fresh.state().upload,
+        Some(Upload::Nothing),
+        "later frames upload nothing"
+    );
+    let full = fresh.render().expect("render");
+    assert!(
+        incremental.as_raw() == full.as_raw(),
+        "partial and full uploads differ"
+    );
+    // ... which is not the picture before the change.
+    let mut before = harness();
+    before.run();
+    assert!(before.render().expect("render").as_raw() != incremental.as_raw());
+    // A version that skips one (the view missed a version) uploads everything again.
+    {
+        let s = h.state_mut();
+        s.cells.begin_changes();
+        s.cells.set(0, 0, red);
+        s.version += 2;
+    }
+    h.step();
+    assert_eq!(h.state().upload, Some(Upload::Full));
 }

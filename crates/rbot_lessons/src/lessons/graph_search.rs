@@ -3,9 +3,12 @@
 //! coloured unvisited / alive / dead, the queue listed in order and the line of the algorithm
 //! being executed highlighted. Exercise: predict the next cell the search expands.
 //!
-//! Every search is `rbot_core::planning::Search`; the lesson only replays its events. A search
-//! borrows its problem, so the lesson keeps no live search between frames: it replays the first
-//! `step` events whenever the step (or the problem) changes, and caches what it shows.
+//! Every search is `rbot_core::planning::Search`; the lesson only replays its events. It records
+//! the whole search once per problem and brings the cell statuses and colours forward event by
+//! event (the grid view then uploads only the rows those events touched). The queue with g, h and
+//! f and the plan need the search's own state: a search borrows its problem, so the lesson keeps
+//! no live search between frames and replays the first `step` events when the step changes —
+//! always when paused, while playing only where that replay is cheap ([`DETAIL_WHILE_PLAYING`]).
 
 use egui::{Color32, RichText, Ui};
 use rbot_core::planning::grid::{Connectivity, Grid, GridError};
@@ -512,8 +515,11 @@ fn cell_color(grid: &Grid, status: Status, current: bool, x: usize) -> Color32 {
     }
 }
 
-/// Events up to which the queue, costs and plan are listed while playing (beyond, they are listed
-/// when paused: they need a replay of the search from the start).
+/// The most work (grid cells plus events, what a replay of the search from the start costs) for
+/// which the queue, costs and plan are listed while playing or while the timeline is dragged:
+/// every frame of those changes the step and so needs a new replay. Beyond it they are listed
+/// once paused (a 40 × 40 grid is listed through 48 000 events, a 500 × 500 one never while
+/// playing).
 pub const DETAIL_WHILE_PLAYING: usize = 50_000;
 
 /// What is shown after `step` events, replayed once per change.
@@ -586,6 +592,20 @@ pub fn replay(
     algorithm: Algorithm,
     step: usize,
 ) -> Result<Frame, GridError> {
+    replay_with(grid, (start, goal), conn, algorithm, step, true)
+}
+
+/// [`replay`], with the cell colours only if `colors` (else a 1 × 1 placeholder: the lesson keeps
+/// its own colours up to date event by event, and colouring every cell of a large grid costs more
+/// than the replay).
+fn replay_with(
+    grid: &Grid,
+    (start, goal): ((usize, usize), (usize, usize)),
+    conn: Connectivity,
+    algorithm: Algorithm,
+    step: usize,
+    colors: bool,
+) -> Result<Frame, GridError> {
     let problem = grid.problem(start, goal, conn)?;
     let mut search = Search::new(&problem, algorithm);
     let n = grid.len();
@@ -623,22 +643,11 @@ pub fn replay(
         last = Some(e);
     }
     let current = search.current();
-    let mut colors = CellColors::filled(grid.rows(), grid.cols(), WALL);
-    for i in 0..n {
-        let cell = grid.cell(i);
-        let Some(w) = grid.weight(cell) else { continue };
-        let base = free_color(w);
-        let c = match search.status(i) {
-            Status::Unvisited => base,
-            Status::Alive => tint(base, ALIVE, w),
-            Status::Dead => tint(base, DEAD, w),
-        };
-        colors.set(cell.0, cell.1, c);
-    }
-    if let Some(x) = current {
-        let (r, c) = grid.cell(x);
-        colors.set(r, c, CURRENT);
-    }
+    let colors = if colors {
+        cell_colors(grid, &search, current)
+    } else {
+        CellColors::filled(1, 1, WALL)
+    };
     let queue = search.queue();
     let queue_top = queue
         .iter()
@@ -670,6 +679,31 @@ pub fn replay(
         plan: search.plan(),
         branch,
     })
+}
+
+/// Every cell's colour for the search's statuses (walls, weights, alive, dead, current).
+fn cell_colors<P: rbot_core::planning::Problem>(
+    grid: &Grid,
+    search: &Search<'_, P>,
+    current: Option<usize>,
+) -> CellColors {
+    let mut colors = CellColors::filled(grid.rows(), grid.cols(), WALL);
+    for i in 0..grid.len() {
+        let cell = grid.cell(i);
+        let Some(w) = grid.weight(cell) else { continue };
+        let base = free_color(w);
+        let c = match search.status(i) {
+            Status::Unvisited => base,
+            Status::Alive => tint(base, ALIVE, w),
+            Status::Dead => tint(base, DEAD, w),
+        };
+        colors.set(cell.0, cell.1, c);
+    }
+    if let Some(x) = current {
+        let (r, c) = grid.cell(x);
+        colors.set(r, c, CURRENT);
+    }
+    colors
 }
 
 /// The goal, if the search starts with it alive too (the bidirectional search).
@@ -1154,6 +1188,10 @@ impl Cache {
             *colors = CellColors::filled(grid.rows(), grid.cols(), WALL);
         }
         let mut changed = full;
+        if full || view.at < target {
+            // A new colour version: record the rows it changes, so the view uploads only those.
+            colors.begin_changes();
+        }
         if let Some(log) = log {
             while view.at < target {
                 let e = log.events[view.at];
@@ -1197,12 +1235,8 @@ impl Cache {
         }
         let key = (version, step);
         if self.frame_key != key {
-            self.frame = replay(w.grid, w.start, w.goal, w.conn, algorithm, step)
-                .ok()
-                .map(|mut f| {
-                    f.colors = CellColors::filled(1, 1, WALL);
-                    f
-                });
+            self.frame =
+                replay_with(w.grid, (w.start, w.goal), w.conn, algorithm, step, false).ok();
             self.frame_key = key;
         }
         self.frame.as_ref()
@@ -1261,6 +1295,8 @@ pub struct GraphSearch {
     camera2: Camera2d,
     drawn: [Option<(egui::Pos2, f32)>; 2],
     dragging: bool,
+    /// The timeline slider is being dragged.
+    scrubbing: bool,
     seed: u64,
     exercise: ExerciseState,
     instance: Option<(u64, ExerciseInstance)>,
@@ -1296,6 +1332,7 @@ impl Default for GraphSearch {
             camera2: fit_camera(rows, cols),
             drawn: [None; 2],
             dragging: false,
+            scrubbing: false,
             seed: DEFAULT_SEED,
             exercise: ExerciseState::default(),
             instance: None,
@@ -1408,11 +1445,12 @@ impl GraphSearch {
     }
 
     fn detail_allowed(&self) -> bool {
-        !(self.dragging || (self.playing && self.step > DETAIL_WHILE_PLAYING))
+        let moving = self.playing || self.scrubbing;
+        !(self.dragging || (moving && self.grid.len() + self.step > DETAIL_WHILE_PLAYING))
     }
 
     /// The queue, costs and plan at the current step (a replay of the search), when affordable:
-    /// always when paused, while playing only in the first [`DETAIL_WHILE_PLAYING`] events.
+    /// always when paused, while playing or scrubbing only within [`DETAIL_WHILE_PLAYING`].
     fn frame(&mut self) -> Option<&Frame> {
         let allowed = self.detail_allowed();
         let w = World {
@@ -1618,12 +1656,11 @@ impl GraphSearch {
                 .text("events/s"),
         );
         ui.spacing_mut().slider_width = (ui.available_width() - 120.0).max(80.0);
-        if ui
-            .add(egui::Slider::new(&mut self.step, 0..=max).text("event"))
-            .changed()
-        {
+        let timeline = ui.add(egui::Slider::new(&mut self.step, 0..=max).text("event"));
+        if timeline.changed() {
             self.playing = false;
         }
+        self.scrubbing = timeline.dragged();
     }
 
     fn grid_view_ui(&mut self, ui: &mut Ui, size: egui::Vec2) {
@@ -2148,12 +2185,17 @@ impl Lesson for GraphSearch {
             }
         }
         let in_url = out.first().is_some_and(|(k, _)| k == "grid");
-        let url_grid = if in_url {
-            self.grid.clone()
+        // The grid the link reproduces: the current one, unless it was edited but is too large for
+        // the link (then the generator's; generating is the expensive part, and this runs every
+        // frame).
+        let generated;
+        let url_grid = if in_url || !self.edited {
+            &self.grid
         } else {
-            self.generator.generate()
+            generated = self.generator.generate();
+            &generated
         };
-        let (default_start, default_goal) = default_markers(&url_grid);
+        let (default_start, default_goal) = default_markers(url_grid);
         for (key, cell, default) in [
             ("start", self.start, default_start),
             ("goal", self.goal, default_goal),
