@@ -308,6 +308,22 @@ fn the_played_statuses_agree_with_a_replay_of_the_search() {
 }
 
 #[test]
+fn a_small_grid_lists_the_queue_while_playing() {
+    let mut h = harness::<GraphSearch>();
+    h.run();
+    click(&mut h, "Play");
+    h.state_mut().step(0.5);
+    h.run();
+    h.get_by_label("Pause");
+    // The queue's header: the replay is cheap enough to run every frame.
+    h.get_by_label("cell");
+    assert!(
+        h.query_by_label("Pause to list the queue with g, h and f.")
+            .is_none()
+    );
+}
+
+#[test]
 fn a_large_grid_plays_without_replaying_the_search() {
     let mut h = harness_with(
         from_url::<GraphSearch>("random=3,300,300,0.1&alg=bfs&step=200000"),
