@@ -304,20 +304,76 @@ pub fn rrt<S: SampleSpace>(
     if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
         return None;
     }
+    run_rrt(space, start, goal, params, &mut NoRecord).0
+}
+
+/// What a planner does, step by step (steps numbered as in [`SamplingTrace`]): the planners are
+/// written once over this, [`NoRecord`] for [`rrt`], [`rrt_connect`] and [`prm`] (its empty
+/// methods compile away) and [`SamplingTrace`] for [`trace`].
+trait Recorder {
+    /// Step `step` (from 1) drew `q`.
+    fn sample(&mut self, step: usize, q: Point);
+    /// A node at `point` joined tree `tree` once `step` steps had run.
+    fn node(&mut self, point: Point, tree: u8, step: usize);
+    /// An edge `from → to` joined tree `tree` once `step` steps had run.
+    fn edge(&mut self, from: Point, to: Point, tree: u8, step: usize);
+}
+
+/// Records nothing.
+struct NoRecord;
+
+impl Recorder for NoRecord {
+    #[inline]
+    fn sample(&mut self, _: usize, _: Point) {}
+    #[inline]
+    fn node(&mut self, _: Point, _: u8, _: usize) {}
+    #[inline]
+    fn edge(&mut self, _: Point, _: Point, _: u8, _: usize) {}
+}
+
+impl Recorder for SamplingTrace {
+    fn sample(&mut self, step: usize, q: Point) {
+        self.samples.push((step, q));
+    }
+    fn node(&mut self, point: Point, tree: u8, step: usize) {
+        self.nodes.push(TraceNode { point, tree, step });
+    }
+    fn edge(&mut self, from: Point, to: Point, tree: u8, step: usize) {
+        self.edges.push(TraceEdge {
+            from,
+            to,
+            tree,
+            step,
+        });
+    }
+}
+
+/// RRT on valid input: the path if one was found, and how many steps ran.
+fn run_rrt<S: SampleSpace, R: Recorder>(
+    space: &S,
+    start: Point,
+    goal: Point,
+    params: &SamplingParams,
+    rec: &mut R,
+) -> (Option<SampledPath>, usize) {
     let mut rng = SplitMix64::new(params.seed);
     let mut tree = Tree::new(start);
-    for _ in 0..params.max_samples {
+    rec.node(start, 0, 0);
+    for step in 1..=params.max_samples {
         let q_rand = if rng.unit() < params.goal_bias {
             goal
         } else {
             space.sample((rng.unit(), rng.unit()))
         };
+        rec.sample(step, q_rand);
         let near = tree.nearest(space, q_rand);
         let q_new = space.steer(tree.points[near], q_rand, params.step);
         if !space.motion_is_free(tree.points[near], q_new) {
             continue;
         }
         let i = tree.add(q_new, near);
+        rec.node(q_new, 0, step);
+        rec.edge(tree.points[near], q_new, 0, step);
         if space.distance(q_new, goal) <= params.goal_tolerance.max(1e-12)
             && space.motion_is_free(q_new, goal)
         {
@@ -326,10 +382,10 @@ pub fn rrt<S: SampleSpace>(
                 points.push(goal);
             }
             let edges = tree.edges().collect();
-            return Some(finish(space, points, tree.points.len(), edges));
+            return (Some(finish(space, points, tree.points.len(), edges)), step);
         }
     }
-    None
+    (None, params.max_samples)
 }
 
 /// RRT-connect (two trees grown towards each other; see the [module documentation](self)). `None`
@@ -352,20 +408,40 @@ pub fn rrt_connect<S: SampleSpace>(
     if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
         return None;
     }
+    run_connect(space, start, goal, params, &mut NoRecord).0
+}
+
+/// RRT-connect on valid input: the path if one was found, and how many steps ran.
+fn run_connect<S: SampleSpace, R: Recorder>(
+    space: &S,
+    start: Point,
+    goal: Point,
+    params: &SamplingParams,
+    rec: &mut R,
+) -> (Option<SampledPath>, usize) {
     let mut rng = SplitMix64::new(params.seed);
     let mut trees = [Tree::new(start), Tree::new(goal)];
+    rec.node(start, 0, 0);
+    rec.node(goal, 1, 0);
     if space.motion_is_free(start, goal) && space.distance(start, goal) <= params.step {
-        return Some(finish(space, vec![start, goal], 2, vec![(start, goal)]));
+        rec.edge(start, goal, 0, 1);
+        let path = finish(space, vec![start, goal], 2, vec![(start, goal)]);
+        return (Some(path), 1);
     }
-    for round in 0..params.max_samples {
-        let (a, b) = if round % 2 == 0 { (0, 1) } else { (1, 0) };
+    #[expect(clippy::cast_possible_truncation, reason = "a and b are 0 or 1")]
+    let tag = |t: usize| t as u8;
+    for step in 1..=params.max_samples {
+        let (a, b) = if step % 2 == 1 { (0, 1) } else { (1, 0) };
         let q_rand = space.sample((rng.unit(), rng.unit()));
+        rec.sample(step, q_rand);
         let near = trees[a].nearest(space, q_rand);
         let q_new = space.steer(trees[a].points[near], q_rand, params.step);
         if !space.motion_is_free(trees[a].points[near], q_new) {
             continue;
         }
         let ia = trees[a].add(q_new, near);
+        rec.node(q_new, tag(a), step);
+        rec.edge(trees[a].points[near], q_new, tag(a), step);
         // Connect: pull tree b towards q_new until it arrives or is blocked.
         let mut ib = trees[b].nearest(space, q_new);
         for _ in 0..MAX_CONNECT_STEPS {
@@ -375,6 +451,8 @@ pub fn rrt_connect<S: SampleSpace>(
                 break;
             }
             ib = trees[b].add(q, ib);
+            rec.node(q, tag(b), step);
+            rec.edge(from, q, tag(b), step);
             if space.distance(q, q_new) <= 1e-9 {
                 let mut from_a = trees[a].branch(ia);
                 let mut from_b = trees[b].branch(ib);
@@ -386,11 +464,11 @@ pub fn rrt_connect<S: SampleSpace>(
                 }
                 let nodes = trees[0].points.len() + trees[1].points.len();
                 let edges = trees[0].edges().chain(trees[1].edges()).collect();
-                return Some(finish(space, from_a, nodes, edges));
+                return (Some(finish(space, from_a, nodes, edges)), step);
             }
         }
     }
-    None
+    (None, params.max_samples)
 }
 
 /// A probabilistic roadmap as a search problem: node `i` joined to its neighbour list.
@@ -439,12 +517,28 @@ pub fn prm<S: SampleSpace>(
     if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
         return None;
     }
+    run_prm(space, start, goal, params, &mut NoRecord).0
+}
+
+/// PRM on valid input: the path if one was found, and how many steps ran (the samples, then one
+/// connection step per node).
+fn run_prm<S: SampleSpace, R: Recorder>(
+    space: &S,
+    start: Point,
+    goal: Point,
+    params: &SamplingParams,
+    rec: &mut R,
+) -> (Option<SampledPath>, usize) {
     let mut rng = SplitMix64::new(params.seed);
     let mut nodes = vec![start, goal];
-    for _ in 0..params.max_samples {
+    rec.node(start, 0, 0);
+    rec.node(goal, 0, 0);
+    for step in 1..=params.max_samples {
         let q = space.sample((rng.unit(), rng.unit()));
+        rec.sample(step, q);
         if space.is_free(q) {
             nodes.push(q);
+            rec.node(q, 0, step);
         }
     }
     let n = nodes.len();
@@ -469,13 +563,19 @@ pub fn prm<S: SampleSpace>(
                 adjacency[i].push((j, d));
                 adjacency[j].push((i, d));
                 edges.push((nodes[i], nodes[j]));
+                rec.edge(nodes[i], nodes[j], 0, params.max_samples + i + 1);
             }
         }
     }
     let roadmap = Roadmap { adjacency };
-    let plan = Search::new(&roadmap, Algorithm::Dijkstra).run_to_plan()?;
-    let points = plan.states.iter().map(|&i| nodes[i]).collect();
-    Some(finish(space, points, n, edges))
+    let steps = params.max_samples + n;
+    let path = Search::new(&roadmap, Algorithm::Dijkstra)
+        .run_to_plan()
+        .map(|plan| {
+            let points = plan.states.iter().map(|&i| nodes[i]).collect();
+            finish(space, points, n, edges)
+        });
+    (path, steps)
 }
 
 /// Which sampling planner a [`trace`] replays.
@@ -540,10 +640,10 @@ pub struct SamplingTrace {
     pub path: Option<SampledPath>,
 }
 
-/// Runs `planner` exactly as [`rrt`], [`rrt_connect`] or [`prm`] do (same random stream, same
-/// result) and records how the tree(s) or the roadmap grew. `None` when the input is invalid (start
-/// or goal not free, parameters out of range); a trace whose `path` is `None` when no path was
-/// found.
+/// Runs `planner` as [`rrt`], [`rrt_connect`] or [`prm`] do — the same code, so the same random
+/// stream and the same result — and records how the tree(s) or the roadmap grew. `None` when the
+/// input is invalid (start or goal not free, parameters out of range); a trace whose `path` is
+/// `None` when no path was found.
 ///
 /// ```
 /// use rbot_core::planning::sampling::{Plane, Planner, SamplingParams, rrt, trace};
@@ -563,251 +663,21 @@ pub fn trace<S: SampleSpace>(
     if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
         return None;
     }
-    Some(match planner {
-        Planner::Rrt => trace_rrt(space, start, goal, params),
-        Planner::RrtConnect => trace_connect(space, start, goal, params),
-        Planner::Prm => trace_prm(space, start, goal, params),
-    })
-}
-
-fn trace_rrt<S: SampleSpace>(
-    space: &S,
-    start: Point,
-    goal: Point,
-    params: &SamplingParams,
-) -> SamplingTrace {
-    let mut rng = SplitMix64::new(params.seed);
-    let mut tree = Tree::new(start);
     let mut out = SamplingTrace {
         samples: Vec::new(),
-        nodes: vec![TraceNode {
-            point: start,
-            tree: 0,
-            step: 0,
-        }],
+        nodes: Vec::new(),
         edges: Vec::new(),
         steps: 0,
         found_at: None,
         path: None,
     };
-    for step in 0..params.max_samples {
-        out.steps = step + 1;
-        let q_rand = if rng.unit() < params.goal_bias {
-            goal
-        } else {
-            space.sample((rng.unit(), rng.unit()))
-        };
-        out.samples.push((step + 1, q_rand));
-        let near = tree.nearest(space, q_rand);
-        let q_new = space.steer(tree.points[near], q_rand, params.step);
-        if !space.motion_is_free(tree.points[near], q_new) {
-            continue;
-        }
-        let i = tree.add(q_new, near);
-        out.nodes.push(TraceNode {
-            point: q_new,
-            tree: 0,
-            step: step + 1,
-        });
-        out.edges.push(TraceEdge {
-            from: tree.points[near],
-            to: q_new,
-            tree: 0,
-            step: step + 1,
-        });
-        if space.distance(q_new, goal) <= params.goal_tolerance.max(1e-12)
-            && space.motion_is_free(q_new, goal)
-        {
-            let mut points = tree.branch(i);
-            if points.last() != Some(&goal) {
-                points.push(goal);
-            }
-            let edges = tree.edges().collect();
-            out.path = Some(finish(space, points, tree.points.len(), edges));
-            out.found_at = Some(step + 1);
-            break;
-        }
-    }
-    out
-}
-
-fn trace_connect<S: SampleSpace>(
-    space: &S,
-    start: Point,
-    goal: Point,
-    params: &SamplingParams,
-) -> SamplingTrace {
-    let mut rng = SplitMix64::new(params.seed);
-    let mut trees = [Tree::new(start), Tree::new(goal)];
-    let mut out = SamplingTrace {
-        samples: Vec::new(),
-        nodes: vec![
-            TraceNode {
-                point: start,
-                tree: 0,
-                step: 0,
-            },
-            TraceNode {
-                point: goal,
-                tree: 1,
-                step: 0,
-            },
-        ],
-        edges: Vec::new(),
-        steps: 0,
-        found_at: None,
-        path: None,
+    let (path, steps) = match planner {
+        Planner::Rrt => run_rrt(space, start, goal, params, &mut out),
+        Planner::RrtConnect => run_connect(space, start, goal, params, &mut out),
+        Planner::Prm => run_prm(space, start, goal, params, &mut out),
     };
-    if space.motion_is_free(start, goal) && space.distance(start, goal) <= params.step {
-        out.edges.push(TraceEdge {
-            from: start,
-            to: goal,
-            tree: 0,
-            step: 1,
-        });
-        out.steps = 1;
-        out.found_at = Some(1);
-        out.path = Some(finish(space, vec![start, goal], 2, vec![(start, goal)]));
-        return out;
-    }
-    #[expect(clippy::cast_possible_truncation, reason = "a and b are 0 or 1")]
-    let tag = |t: usize| t as u8;
-    for round in 0..params.max_samples {
-        out.steps = round + 1;
-        let (a, b) = if round % 2 == 0 { (0, 1) } else { (1, 0) };
-        let q_rand = space.sample((rng.unit(), rng.unit()));
-        out.samples.push((round + 1, q_rand));
-        let near = trees[a].nearest(space, q_rand);
-        let q_new = space.steer(trees[a].points[near], q_rand, params.step);
-        if !space.motion_is_free(trees[a].points[near], q_new) {
-            continue;
-        }
-        let ia = trees[a].add(q_new, near);
-        out.nodes.push(TraceNode {
-            point: q_new,
-            tree: tag(a),
-            step: round + 1,
-        });
-        out.edges.push(TraceEdge {
-            from: trees[a].points[near],
-            to: q_new,
-            tree: tag(a),
-            step: round + 1,
-        });
-        let mut ib = trees[b].nearest(space, q_new);
-        for _ in 0..MAX_CONNECT_STEPS {
-            let from = trees[b].points[ib];
-            let q = space.steer(from, q_new, params.step);
-            if !space.motion_is_free(from, q) {
-                break;
-            }
-            ib = trees[b].add(q, ib);
-            out.nodes.push(TraceNode {
-                point: q,
-                tree: tag(b),
-                step: round + 1,
-            });
-            out.edges.push(TraceEdge {
-                from,
-                to: q,
-                tree: tag(b),
-                step: round + 1,
-            });
-            if space.distance(q, q_new) <= 1e-9 {
-                let mut from_a = trees[a].branch(ia);
-                let mut from_b = trees[b].branch(ib);
-                from_b.pop();
-                from_b.reverse();
-                from_a.extend(from_b);
-                if a == 1 {
-                    from_a.reverse();
-                }
-                let nodes = trees[0].points.len() + trees[1].points.len();
-                let edges = trees[0].edges().chain(trees[1].edges()).collect();
-                out.path = Some(finish(space, from_a, nodes, edges));
-                out.found_at = Some(round + 1);
-                return out;
-            }
-        }
-    }
-    out
-}
-
-fn trace_prm<S: SampleSpace>(
-    space: &S,
-    start: Point,
-    goal: Point,
-    params: &SamplingParams,
-) -> SamplingTrace {
-    let mut rng = SplitMix64::new(params.seed);
-    let mut nodes = vec![start, goal];
-    let mut out = SamplingTrace {
-        samples: Vec::new(),
-        nodes: vec![
-            TraceNode {
-                point: start,
-                tree: 0,
-                step: 0,
-            },
-            TraceNode {
-                point: goal,
-                tree: 0,
-                step: 0,
-            },
-        ],
-        edges: Vec::new(),
-        steps: params.max_samples,
-        found_at: None,
-        path: None,
-    };
-    for step in 0..params.max_samples {
-        let q = space.sample((rng.unit(), rng.unit()));
-        out.samples.push((step + 1, q));
-        if space.is_free(q) {
-            nodes.push(q);
-            out.nodes.push(TraceNode {
-                point: q,
-                tree: 0,
-                step: step + 1,
-            });
-        }
-    }
-    let n = nodes.len();
-    out.steps = params.max_samples + n;
-    let k = params.neighbours.max(1).min(n - 1);
-    let mut adjacency = vec![Vec::new(); n];
-    let mut edges = Vec::new();
-    let mut order: Vec<(f64, usize)> = Vec::with_capacity(n);
-    for i in 0..n {
-        order.clear();
-        order.extend(
-            (0..n)
-                .filter(|&j| j != i)
-                .map(|j| (space.distance(nodes[i], nodes[j]), j)),
-        );
-        order.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for &(d, j) in order.iter().take(k) {
-            if adjacency[i].iter().any(|&(y, _)| y == j) {
-                continue;
-            }
-            if space.motion_is_free(nodes[i], nodes[j]) {
-                adjacency[i].push((j, d));
-                adjacency[j].push((i, d));
-                edges.push((nodes[i], nodes[j]));
-                out.edges.push(TraceEdge {
-                    from: nodes[i],
-                    to: nodes[j],
-                    tree: 0,
-                    step: params.max_samples + i + 1,
-                });
-            }
-        }
-    }
-    let roadmap = Roadmap { adjacency };
-    if let Some(plan) = Search::new(&roadmap, Algorithm::Dijkstra).run_to_plan() {
-        let points = plan.states.iter().map(|&i| nodes[i]).collect();
-        out.path = Some(finish(space, points, n, edges));
-        out.found_at = Some(out.steps);
-    }
-    out
+    out.steps = steps;
+    out.found_at = path.is_some().then_some(steps);
+    out.path = path;
+    Some(out)
 }
