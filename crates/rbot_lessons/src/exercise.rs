@@ -160,7 +160,9 @@ fn check_button(
     entered || clicked
 }
 
-fn feedback_ui(ui: &mut Ui, feedback: Option<&Feedback>) {
+/// The verdict of a checked answer: "✔ Correct. …" in green, "✘ Not yet. …" in the warning
+/// colour, "? …" (unreadable input) in the error colour; nothing before the first check.
+pub fn feedback_ui(ui: &mut Ui, feedback: Option<&Feedback>) {
     let Some(feedback) = feedback else { return };
     let (text, color) = match feedback {
         Feedback::Correct(t) => (

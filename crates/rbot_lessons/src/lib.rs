@@ -8,6 +8,7 @@
 //!
 //! Conventions shown to students: angles in degrees in the UI (radians inside), twists as `[ω; v]`.
 
+pub(crate) mod cspace_view;
 pub mod exercise;
 pub mod files;
 pub mod format;

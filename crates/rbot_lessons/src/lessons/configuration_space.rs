@@ -16,7 +16,7 @@
 use std::f64::consts::PI;
 use std::ops::RangeInclusive;
 
-use egui::{Align2, Color32, RichText, Shape, Slider, Stroke, Ui, Vec2 as EVec2};
+use egui::{Align2, Color32, RichText, Slider, Stroke, Ui, Vec2 as EVec2};
 use rbot_core::angles::wrap_to_pi;
 use rbot_core::planning::cspace::{CSpace, CSpaceError, CSpacePath, Obstacle, segment_hits};
 use rbot_core::planning::grid::Connectivity;
@@ -26,6 +26,7 @@ use rbot_scene::glam::Vec2;
 use rbot_scene::palette::Palette;
 use rbot_scene::{Camera2d, Painter2d, View2d, convert};
 
+use crate::cspace_view::{c_world, draw_obstacle};
 use crate::exercise::Feedback;
 use crate::format;
 use crate::layout::{self, SidePanel};
@@ -895,20 +896,7 @@ impl ConfigurationSpace {
                     )
                 });
             }
-            match &self.exercise {
-                Some(Feedback::Correct(t)) => {
-                    ui.label(
-                        RichText::new(format!("✔ Correct. {t}"))
-                            .color(Color32::from_rgb(60, 170, 90)),
-                    );
-                }
-                Some(Feedback::Incorrect(t) | Feedback::Invalid(t)) => {
-                    ui.label(
-                        RichText::new(format!("✘ Not yet. {t}")).color(ui.visuals().warn_fg_color),
-                    );
-                }
-                None => {}
-            }
+            crate::exercise::feedback_ui(ui, self.exercise.as_ref());
         });
     }
 
@@ -1159,18 +1147,6 @@ impl ConfigurationSpace {
     }
 }
 
-/// The world point of configuration `(θ1, θ2)` (radians) in the [`CellGrid`] of `n × n` cells:
-/// θ1 across (column), θ2 up (row `n − 1` at the bottom).
-fn c_world(n: usize, theta1: f64, theta2: f64) -> Vec2 {
-    #[expect(clippy::cast_precision_loss, reason = "N ≤ 256")]
-    let nf = n as f64;
-    let cell = std::f64::consts::TAU / nf;
-    convert::vec2(
-        (wrap_to_pi(theta1) + PI) / cell,
-        (wrap_to_pi(theta2) + PI) / cell - nf,
-    )
-}
-
 /// The path's world polyline, cut where a step crosses ±180°: each crossing step is drawn as two
 /// half steps, out through one edge and in through the opposite one.
 fn split_at_wrap(angles: &[(f64, f64)], n: usize) -> Vec<Vec<Vec2>> {
@@ -1227,27 +1203,6 @@ fn pair_text(q: (f64, f64)) -> String {
         format::degrees(q.0.to_radians()),
         format::degrees(q.1.to_radians())
     )
-}
-
-fn draw_obstacle(p: &Painter2d, o: &Obstacle, fill: Color32, stroke: Stroke) {
-    match o {
-        Obstacle::Circle { center, radius } => {
-            p.egui_painter().circle(
-                p.to_screen(convert::vec2(center.0, center.1)),
-                convert::f(*radius) * p.pixels_per_unit(),
-                fill,
-                stroke,
-            );
-        }
-        Obstacle::Polygon(v) => {
-            let points = v
-                .iter()
-                .map(|&(x, y)| p.to_screen(convert::vec2(x, y)))
-                .collect();
-            p.egui_painter()
-                .add(Shape::convex_polygon(points, fill, stroke));
-        }
-    }
 }
 
 fn draw_arm(

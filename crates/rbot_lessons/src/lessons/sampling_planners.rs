@@ -14,7 +14,7 @@
 use std::f64::consts::PI;
 use std::ops::RangeInclusive;
 
-use egui::{Align2, Color32, RichText, Shape, Slider, Stroke, Ui, Vec2 as EVec2};
+use egui::{Align2, Color32, RichText, Slider, Stroke, Ui, Vec2 as EVec2};
 use rbot_core::angles::wrap_to_pi;
 use rbot_core::planning::cspace::{CSpace, Obstacle};
 use rbot_core::planning::grid::Connectivity;
@@ -27,6 +27,7 @@ use rbot_scene::glam::Vec2;
 use rbot_scene::palette::Palette;
 use rbot_scene::{Camera2d, Painter2d, View2d, convert};
 
+use crate::cspace_view::{self, draw_obstacle};
 use crate::exercise::Feedback;
 use crate::format;
 use crate::layout::{self, SidePanel};
@@ -868,9 +869,9 @@ impl SamplingPlanners {
                 self.exercise = Some(if said == answer {
                     Feedback::Correct(
                         if answer {
-                            "the collision checker finds no obstacle along the edge."
+                            "The collision checker finds no obstacle along the edge."
                         } else {
-                            "the edge runs into an obstacle, so the planner would drop it."
+                            "The edge runs into an obstacle, so the planner would drop it."
                         }
                         .to_owned(),
                     )
@@ -882,20 +883,7 @@ impl SamplingPlanners {
                     )
                 });
             }
-            match &self.exercise {
-                Some(Feedback::Correct(t)) => {
-                    ui.label(
-                        RichText::new(format!("✔ Correct: {t}"))
-                            .color(Color32::from_rgb(60, 170, 90)),
-                    );
-                }
-                Some(Feedback::Incorrect(t) | Feedback::Invalid(t)) => {
-                    ui.label(
-                        RichText::new(format!("✘ Not yet. {t}")).color(ui.visuals().warn_fg_color),
-                    );
-                }
-                None => {}
-            }
+            crate::exercise::feedback_ui(ui, self.exercise.as_ref());
         });
     }
 
@@ -1200,53 +1188,14 @@ fn arm_points(q: Point) -> [Point; 3] {
     ]
 }
 
-/// The world point of configuration `q` (radians) in the C-space [`CellGrid`]: θ1 across, θ2 up.
+/// The world point of configuration `q` (radians) in the C-space picture.
 fn c_world(q: Point) -> Vec2 {
-    #[expect(clippy::cast_precision_loss, reason = "N = 128")]
-    let nf = RESOLUTION as f64;
-    let cell = std::f64::consts::TAU / nf;
-    convert::vec2(
-        (wrap_to_pi(q.0) + PI) / cell,
-        (wrap_to_pi(q.1) + PI) / cell - nf,
-    )
+    cspace_view::c_world(RESOLUTION, q.0, q.1)
 }
 
-/// The shortest motion from `a` to `b` on the torus as C-space picture segments: one segment, or
-/// two when it crosses ±180° (out through one edge, back in through the opposite one).
+/// The shortest motion from `a` to `b` on the torus as C-space picture segments.
 fn torus_pieces(a: Point, b: Point) -> Vec<(Vec2, Vec2)> {
-    #[expect(clippy::cast_precision_loss, reason = "N = 128")]
-    let cell = std::f64::consts::TAU / RESOLUTION as f64;
-    let d = (wrap_to_pi(b.0 - a.0), wrap_to_pi(b.1 - a.1));
-    let end = (wrap_to_pi(a.0) + d.0, wrap_to_pi(a.1) + d.1);
-    let step = convert::vec2(d.0 / cell, d.1 / cell);
-    let (wa, wb) = (c_world(a), c_world(b));
-    let inside = |x: f64| x > -PI && x <= PI;
-    if inside(end.0) && inside(end.1) {
-        vec![(wa, wa + step)]
-    } else {
-        vec![(wa, wa + step), (wb - step, wb)]
-    }
-}
-
-fn draw_obstacle(p: &Painter2d, o: &Obstacle, fill: Color32, stroke: Stroke) {
-    match o {
-        Obstacle::Circle { center, radius } => {
-            p.egui_painter().circle(
-                p.to_screen(convert::vec2(center.0, center.1)),
-                convert::f(*radius) * p.pixels_per_unit(),
-                fill,
-                stroke,
-            );
-        }
-        Obstacle::Polygon(v) => {
-            let points = v
-                .iter()
-                .map(|&(x, y)| p.to_screen(convert::vec2(x, y)))
-                .collect();
-            p.egui_painter()
-                .add(Shape::convex_polygon(points, fill, stroke));
-        }
-    }
+    cspace_view::torus_pieces(RESOLUTION, a, b)
 }
 
 fn parse_count(v: &str, range: &RangeInclusive<usize>, what: &str) -> Result<usize, String> {
