@@ -43,6 +43,29 @@ pub fn value_row(ui: &mut Ui, name: &str, value: &str, explanation: &str) {
     ui.end_row();
 }
 
+/// A striped table: bold `headers`, then one row of monospace cells per item of `rows` (each row
+/// as many cells as there are headers).
+pub fn table_ui<R>(ui: &mut Ui, id: &str, headers: &[&str], rows: impl IntoIterator<Item = R>)
+where
+    R: IntoIterator<Item = String>,
+{
+    egui::Grid::new(id)
+        .num_columns(headers.len())
+        .striped(true)
+        .show(ui, |ui| {
+            for h in headers {
+                ui.label(RichText::new(*h).strong());
+            }
+            ui.end_row();
+            for row in rows {
+                for cell in row {
+                    ui.label(RichText::new(cell).monospace());
+                }
+                ui.end_row();
+            }
+        });
+}
+
 /// Kinds of notice, by colour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Notice {

@@ -16,10 +16,10 @@ use rbot_scene::{Camera2d, View2d};
 
 use crate::exercise::{ExerciseState, Feedback, numeric_exercise_ui};
 use crate::layout::{self, SidePanel};
-use crate::lessons::graph_search::{ALGORITHM_LINES, AlgKind, EventKind, lines_of};
+use crate::lessons::graph_search::{AlgKind, EventKind, algorithm_listing_ui};
 use crate::space::{SplitMix64, next_seed, read_seed};
 use crate::url_state::{ParamIssue, Query, format_number, read_param};
-use crate::widgets::{Notice, notice_ui, value_row};
+use crate::widgets::{Notice, notice_ui, table_ui, value_row};
 use crate::{Chapter, Lesson};
 
 /// The lesson id (URL slug).
@@ -1056,24 +1056,15 @@ impl DiscretePlanning {
             ui.label(RichText::new(format!("U({n}) = {{{}}}", us.join(", "))).monospace());
         }
         ui.label(RichText::new("Transition function f and cost l").strong());
-        egui::Grid::new("dp_f")
-            .num_columns(4)
-            .striped(true)
-            .show(ui, |ui| {
-                for h in ["x", "u", "x' = f(x, u)", "l(x, u)"] {
-                    ui.label(RichText::new(h).strong());
-                }
-                ui.end_row();
-                for (k, e) in self.model.edges.iter().enumerate() {
-                    ui.label(RichText::new(names[e.from]).monospace());
-                    ui.label(
-                        RichText::new(format!("u{}", self.model.action_of(k) + 1)).monospace(),
-                    );
-                    ui.label(RichText::new(names[e.to]).monospace());
-                    ui.label(RichText::new(format_number(e.cost, 1)).monospace());
-                    ui.end_row();
-                }
-            });
+        let rows = self.model.edges.iter().enumerate().map(|(k, e)| {
+            [
+                names[e.from].to_string(),
+                format!("u{}", self.model.action_of(k) + 1),
+                names[e.to].to_string(),
+                format_number(e.cost, 1),
+            ]
+        });
+        table_ui(ui, "dp_f", &["x", "u", "x' = f(x, u)", "l(x, u)"], rows);
         if self.model.edges.is_empty() {
             ui.label("No actions yet: add an edge.");
         }
@@ -1081,14 +1072,7 @@ impl DiscretePlanning {
 
     fn algorithm_ui(ui: &mut Ui, r: &Replay) {
         ui.label(RichText::new("Forward search").strong());
-        let lines = lines_of(r.last.as_ref().map(EventKind::of));
-        for (i, text) in ALGORITHM_LINES.iter().enumerate() {
-            let mut t = RichText::new(*text).monospace();
-            if lines.contains(&i) {
-                t = t.strong().background_color(ALIVE).color(Color32::BLACK);
-            }
-            ui.label(t);
-        }
+        algorithm_listing_ui(ui, r.last.as_ref().map(EventKind::of));
     }
 
     fn queue_ui(&self, ui: &mut Ui, r: &Replay) {
@@ -1097,25 +1081,16 @@ impl DiscretePlanning {
             ui.label("Q is empty.");
             return;
         }
-        egui::Grid::new("dp_queue")
-            .num_columns(4)
-            .striped(true)
-            .show(ui, |ui| {
-                for h in ["state", "g", "h", "parent"] {
-                    ui.label(RichText::new(h).strong());
-                }
-                ui.end_row();
-                for &x in &r.queue {
-                    let name = |i: usize| self.model.nodes[i].name.clone();
-                    ui.label(RichText::new(name(x)).monospace());
-                    ui.label(RichText::new(format_number(r.g[x], 1)).monospace());
-                    ui.label(RichText::new(format_number(r.h[x], 2)).monospace());
-                    ui.label(
-                        RichText::new(r.parent[x].map_or_else(|| "–".to_owned(), name)).monospace(),
-                    );
-                    ui.end_row();
-                }
-            });
+        let name = |i: usize| self.model.nodes[i].name.clone();
+        let rows = r.queue.iter().map(|&x| {
+            [
+                name(x),
+                format_number(r.g[x], 1),
+                format_number(r.h[x], 2),
+                r.parent[x].map_or_else(|| "–".to_owned(), name),
+            ]
+        });
+        table_ui(ui, "dp_queue", &["state", "g", "h", "parent"], rows);
     }
 
     fn exercise_ui(&mut self, ui: &mut Ui) {

@@ -21,7 +21,7 @@ use crate::exercise::{ExerciseState, Feedback, list_exercise_ui, parse_numbers};
 use crate::layout::{self, SidePanel};
 use crate::space::{SplitMix64, next_seed, read_seed};
 use crate::url_state::{MAX_VALUE_LEN, ParamIssue, Query, format_number, parse_list, read_param};
-use crate::widgets::{Notice, notice_ui, value_row};
+use crate::widgets::{Notice, notice_ui, table_ui, value_row};
 use crate::{Chapter, Lesson};
 
 /// The lesson id (URL slug).
@@ -324,6 +324,19 @@ pub fn lines_of(kind: Option<EventKind>) -> &'static [usize] {
         Some(EventKind::Resolved) => &[5, 8, 9],
         Some(EventKind::Found) => &[3],
         Some(EventKind::NotFound) => &[10],
+    }
+}
+
+/// The generic search's pseudo-code ([`ALGORITHM_LINES`]) with the lines that `last` (the event
+/// just played) executed highlighted.
+pub(crate) fn algorithm_listing_ui(ui: &mut Ui, last: Option<EventKind>) {
+    let lines = lines_of(last);
+    for (i, text) in ALGORITHM_LINES.iter().enumerate() {
+        let mut t = RichText::new(*text).monospace();
+        if lines.contains(&i) {
+            t = t.strong().background_color(ALIVE).color(Color32::BLACK);
+        }
+        ui.label(t);
     }
 }
 
@@ -1915,14 +1928,7 @@ impl GraphSearch {
             "Forward search".to_owned()
         };
         ui.label(RichText::new(title).strong());
-        let lines = lines_of(self.cache.view.last);
-        for (i, text) in ALGORITHM_LINES.iter().enumerate() {
-            let mut t = RichText::new(*text).monospace();
-            if lines.contains(&i) {
-                t = t.strong().background_color(ALIVE).color(Color32::BLACK);
-            }
-            ui.label(t);
-        }
+        algorithm_listing_ui(ui, self.cache.view.last);
     }
 
     fn queue_ui(&mut self, ui: &mut Ui) {
@@ -1941,22 +1947,15 @@ impl GraphSearch {
         if frame.queue_top.is_empty() {
             ui.label("Q is empty.");
         } else {
-            egui::Grid::new("gs_queue")
-                .num_columns(4)
-                .striped(true)
-                .show(ui, |ui| {
-                    for h in ["cell", "g", "h", "f"] {
-                        ui.label(RichText::new(h).strong());
-                    }
-                    ui.end_row();
-                    for &(x, g, h, f) in &frame.queue_top {
-                        ui.label(RichText::new(cell(x)).monospace());
-                        ui.label(RichText::new(format_number(g, 2)).monospace());
-                        ui.label(RichText::new(format_number(h, 2)).monospace());
-                        ui.label(RichText::new(format_number(f, 2)).monospace());
-                        ui.end_row();
-                    }
-                });
+            let rows = frame.queue_top.iter().map(|&(x, g, h, f)| {
+                [
+                    cell(x),
+                    format_number(g, 2),
+                    format_number(h, 2),
+                    format_number(f, 2),
+                ]
+            });
+            table_ui(ui, "gs_queue", &["cell", "g", "h", "f"], rows);
             if frame.queue_len > QUEUE_SHOWN {
                 ui.label(format!("… and {} more", frame.queue_len - QUEUE_SHOWN));
             }
