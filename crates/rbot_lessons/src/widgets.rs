@@ -66,6 +66,17 @@ where
         });
 }
 
+/// A colour key: a small swatch and its meaning per entry, wrapped on one line.
+pub fn legend_ui(ui: &mut Ui, entries: &[(Color32, &str)]) {
+    ui.horizontal_wrapped(|ui| {
+        for &(color, name) in entries {
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
+            ui.painter().rect_filled(rect, 2.0, color);
+            ui.label(name);
+        }
+    });
+}
+
 /// Kinds of notice, by colour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Notice {

@@ -16,10 +16,12 @@ use rbot_scene::{Camera2d, View2d};
 
 use crate::exercise::{ExerciseState, Feedback, numeric_exercise_ui};
 use crate::layout::{self, SidePanel};
-use crate::lessons::graph_search::{AlgKind, EventKind, algorithm_listing_ui};
+use crate::lessons::graph_search::{
+    ALIVE, AlgKind, CURRENT, DEAD, EventKind, GOAL, PATH, START, algorithm_listing_ui,
+};
 use crate::space::{SplitMix64, next_seed, read_seed};
 use crate::url_state::{ParamIssue, Query, format_number, read_param};
-use crate::widgets::{Notice, notice_ui, table_ui, value_row};
+use crate::widgets::{Notice, legend_ui, notice_ui, table_ui, value_row};
 use crate::{Chapter, Lesson};
 
 /// The lesson id (URL slug).
@@ -44,12 +46,6 @@ const KEYS: &[&str] = &[
 ];
 
 const UNVISITED: Color32 = Color32::from_rgb(225, 228, 234);
-const ALIVE: Color32 = Color32::from_rgb(250, 214, 90);
-const DEAD: Color32 = Color32::from_rgb(130, 170, 225);
-const CURRENT: Color32 = Color32::from_rgb(240, 120, 40);
-const START: Color32 = Color32::from_rgb(40, 170, 80);
-const GOAL: Color32 = Color32::from_rgb(215, 50, 50);
-const PATH: Color32 = Color32::from_rgb(200, 30, 160);
 const EDGE: Color32 = Color32::from_rgb(120, 125, 135);
 const TREE: Color32 = Color32::from_rgb(40, 60, 110);
 
@@ -822,21 +818,17 @@ impl DiscretePlanning {
              leads to. A plan is a sequence of actions from the initial state x_I to any state \
              of the goal set X_G; each action has a cost l(x, u).",
         );
-        ui.horizontal_wrapped(|ui| {
-            for (c, name) in [
+        legend_ui(
+            ui,
+            &[
                 (UNVISITED, "unvisited"),
                 (ALIVE, "alive (in Q)"),
                 (DEAD, "dead"),
                 (CURRENT, "expanding"),
                 (START, "x_I ring"),
                 (GOAL, "X_G ring"),
-            ] {
-                let (rect, _) =
-                    ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
-                ui.painter().rect_filled(rect, 2.0, c);
-                ui.label(name);
-            }
-        });
+            ],
+        );
     }
 
     fn editor_ui(&mut self, ui: &mut Ui) {

@@ -21,7 +21,7 @@ use crate::exercise::{ExerciseState, Feedback, list_exercise_ui, parse_numbers};
 use crate::layout::{self, SidePanel};
 use crate::space::{SplitMix64, next_seed, read_seed};
 use crate::url_state::{MAX_VALUE_LEN, ParamIssue, Query, format_number, parse_list, read_param};
-use crate::widgets::{Notice, notice_ui, table_ui, value_row};
+use crate::widgets::{Notice, legend_ui, notice_ui, table_ui, value_row};
 use crate::{Chapter, Lesson};
 
 /// The lesson id (URL slug).
@@ -62,12 +62,14 @@ const KEYS: &[&str] = &[
 
 const WALL: Color32 = Color32::from_rgb(48, 52, 60);
 const FREE: Color32 = Color32::from_rgb(236, 238, 242);
-const ALIVE: Color32 = Color32::from_rgb(250, 214, 90);
-const DEAD: Color32 = Color32::from_rgb(130, 170, 225);
-const CURRENT: Color32 = Color32::from_rgb(240, 120, 40);
-const START: Color32 = Color32::from_rgb(40, 170, 80);
-const GOAL: Color32 = Color32::from_rgb(215, 50, 50);
-const PATH: Color32 = Color32::from_rgb(200, 30, 160);
+// The search's colours, shared with discrete_planning: alive (in Q), dead (expanded), the state
+// being expanded, the start, the goal and the plan.
+pub(crate) const ALIVE: Color32 = Color32::from_rgb(250, 214, 90);
+pub(crate) const DEAD: Color32 = Color32::from_rgb(130, 170, 225);
+pub(crate) const CURRENT: Color32 = Color32::from_rgb(240, 120, 40);
+pub(crate) const START: Color32 = Color32::from_rgb(40, 170, 80);
+pub(crate) const GOAL: Color32 = Color32::from_rgb(215, 50, 50);
+pub(crate) const PATH: Color32 = Color32::from_rgb(200, 30, 160);
 
 /// How the grid was made: a seeded generator (written to the URL as such).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -1491,20 +1493,16 @@ impl GraphSearch {
              explores the grid: only the order in which it takes states from its queue Q differs \
              between the algorithms.",
         );
-        ui.horizontal_wrapped(|ui| {
-            for (c, name) in [
+        legend_ui(
+            ui,
+            &[
                 (FREE, "unvisited"),
                 (ALIVE, "alive (in Q)"),
                 (DEAD, "dead (expanded)"),
                 (CURRENT, "being expanded"),
                 (WALL, "wall"),
-            ] {
-                let (rect, _) =
-                    ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
-                ui.painter().rect_filled(rect, 2.0, c);
-                ui.label(name);
-            }
-        });
+            ],
+        );
     }
 
     fn editor_ui(&mut self, ui: &mut Ui) {
