@@ -624,6 +624,14 @@ fn draw_graph(
         .and_then(|r| r.plan.as_ref())
         .map(|pl| pl.states.windows(2).map(|w| (w[0], w[1])).collect())
         .unwrap_or_default();
+    // Screen rectangles already taken by nodes and edge labels: each label goes to the first free
+    // spot along its edge (midpoint first), so labels of crossing edges do not cover each other.
+    let node_box = egui::Vec2::splat(2.0 * (NODE_PX + 5.0));
+    let mut taken: Vec<egui::Rect> = model
+        .nodes
+        .iter()
+        .map(|n| egui::Rect::from_center_size(p.to_screen(world(n.pos)), node_box))
+        .collect();
     for (k, e) in model.edges.iter().enumerate() {
         let (a, b) = (world(model.nodes[e.from].pos), world(model.nodes[e.to].pos));
         let d = b - a;
@@ -655,9 +663,24 @@ fn draw_graph(
             Stroke::new(1.5, EDGE)
         };
         p.arrow(from, to - from, stroke);
-        let mid = 0.5 * (from + to) + normal * (11.0 / ppu);
         let label = format!("u{}:{}", model.action_of(k) + 1, format_number(e.cost, 1));
-        p.label(mid, egui::Vec2::ZERO, &label, Color32::from_rgb(70, 70, 80));
+        let color = Color32::from_rgb(70, 70, 80);
+        let size = p
+            .egui_painter()
+            .layout_no_wrap(label.clone(), egui::FontId::proportional(13.0), color)
+            .size()
+            + egui::Vec2::splat(2.0);
+        let spot = |t: f32| {
+            let at = from + (to - from) * t + normal * (11.0 / ppu);
+            (at, egui::Rect::from_center_size(p.to_screen(at), size))
+        };
+        let (at, rect) = [0.5, 0.38, 0.62, 0.28, 0.72]
+            .into_iter()
+            .map(spot)
+            .find(|(_, r)| !taken.iter().any(|q| q.intersects(*r)))
+            .unwrap_or_else(|| spot(0.5));
+        taken.push(rect);
+        p.label(at, egui::Vec2::ZERO, &label, color);
     }
     let mut out = Vec::new();
     for (i, n) in model.nodes.iter().enumerate() {
