@@ -9,65 +9,15 @@
 )]
 #![cfg(not(target_arch = "wasm32"))]
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Matrix4, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Vector3, Vector6};
 use proptest::prelude::*;
 use rbot_core::manipulability::{
     BlockManipulability, Ellipsoid3, JacobianFrame, SpatialManipulability, ellipsoid_mesh,
     resolved_rate, spatial_report,
 };
-use rbot_core::robot::{JointKind, Robot};
+mod common;
 
-/// The UR5 of Modern Robotics Example 4.5 (as in `manipulability_3d.rs`).
-fn ur5() -> Robot {
-    let (w1, w2, l1, l2, h1, h2) = (0.109, 0.082, 0.425, 0.392, 0.089, 0.095);
-    let r = JointKind::Revolute;
-    let axes = [
-        (r, Vector3::z(), Vector3::zeros()),
-        (r, Vector3::y(), Vector3::new(0.0, 0.0, h1)),
-        (r, Vector3::y(), Vector3::new(l1, 0.0, h1)),
-        (r, Vector3::y(), Vector3::new(l1 + l2, 0.0, h1)),
-        (r, -Vector3::z(), Vector3::new(l1 + l2, w1, h1)),
-        (r, Vector3::y(), Vector3::new(l1 + l2, w1, h1 - h2)),
-    ];
-    let mut m = Matrix4::zeros();
-    m[(0, 0)] = -1.0;
-    m[(1, 2)] = 1.0;
-    m[(2, 1)] = 1.0;
-    m[(3, 3)] = 1.0;
-    m[(0, 3)] = l1 + l2;
-    m[(1, 3)] = w1 + w2;
-    m[(2, 3)] = h1 - h2;
-    Robot::from_axes("UR5", &axes, m).expect("the UR5 of Example 4.5 is a valid robot")
-}
-
-/// A 7R arm with alternating z and y axes.
-fn seven_r() -> Robot {
-    let r = JointKind::Revolute;
-    let axes = [
-        (r, Vector3::z(), Vector3::zeros()),
-        (r, Vector3::y(), Vector3::new(0.0, 0.0, 0.34)),
-        (r, Vector3::z(), Vector3::new(0.0, 0.0, 0.34)),
-        (r, -Vector3::y(), Vector3::new(0.0, 0.0, 0.74)),
-        (r, Vector3::z(), Vector3::new(0.0, 0.0, 0.74)),
-        (r, Vector3::y(), Vector3::new(0.0, 0.0, 1.14)),
-        (r, Vector3::z(), Vector3::new(0.0, 0.0, 1.14)),
-    ];
-    let mut m = Matrix4::identity();
-    m[(2, 3)] = 1.266;
-    Robot::from_axes("7R", &axes, m).expect("a valid 7R arm")
-}
-
-fn planar_3r(l: [f64; 3]) -> Robot {
-    let r = JointKind::Revolute;
-    let axes = [
-        (r, Vector3::z(), Vector3::zeros()),
-        (r, Vector3::z(), Vector3::new(l[0], 0.0, 0.0)),
-        (r, Vector3::z(), Vector3::new(l[0] + l[1], 0.0, 0.0)),
-    ];
-    let mut m = Matrix4::identity();
-    m[(0, 3)] = l.iter().sum();
-    Robot::from_axes("3R", &axes, m).expect("a valid planar 3R arm")
-}
+use common::arms::{planar_3r, seven_r, ur5};
 
 fn angles(n: usize) -> impl Strategy<Value = DVector<f64>> {
     prop::collection::vec(-std::f64::consts::TAU..std::f64::consts::TAU, n)

@@ -16,6 +16,7 @@
     reason = "exact zeros at singularities are the contract under test"
 )]
 
+pub mod arms;
 pub mod ik;
 pub mod planning;
 pub mod rigid;
