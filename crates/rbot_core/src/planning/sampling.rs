@@ -301,10 +301,7 @@ pub fn rrt<S: SampleSpace>(
     goal: Point,
     params: &SamplingParams,
 ) -> Option<SampledPath> {
-    if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
-        return None;
-    }
-    run_rrt(space, start, goal, params, &mut NoRecord).0
+    run(Planner::Rrt, space, start, goal, params, &mut NoRecord)?.0
 }
 
 /// What a planner does, step by step (steps numbered as in [`SamplingTrace`]): the planners are
@@ -346,6 +343,26 @@ impl Recorder for SamplingTrace {
             step,
         });
     }
+}
+
+/// `planner` on `start → goal` after checking the input (`None`: a start or goal that is not free,
+/// or parameters out of range): the path if one was found, and how many steps ran.
+fn run<S: SampleSpace, R: Recorder>(
+    planner: Planner,
+    space: &S,
+    start: Point,
+    goal: Point,
+    params: &SamplingParams,
+    rec: &mut R,
+) -> Option<(Option<SampledPath>, usize)> {
+    if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
+        return None;
+    }
+    Some(match planner {
+        Planner::Rrt => run_rrt(space, start, goal, params, rec),
+        Planner::RrtConnect => run_connect(space, start, goal, params, rec),
+        Planner::Prm => run_prm(space, start, goal, params, rec),
+    })
 }
 
 /// RRT on valid input: the path if one was found, and how many steps ran.
@@ -405,10 +422,15 @@ pub fn rrt_connect<S: SampleSpace>(
     goal: Point,
     params: &SamplingParams,
 ) -> Option<SampledPath> {
-    if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
-        return None;
-    }
-    run_connect(space, start, goal, params, &mut NoRecord).0
+    run(
+        Planner::RrtConnect,
+        space,
+        start,
+        goal,
+        params,
+        &mut NoRecord,
+    )?
+    .0
 }
 
 /// RRT-connect on valid input: the path if one was found, and how many steps ran.
@@ -514,10 +536,7 @@ pub fn prm<S: SampleSpace>(
     goal: Point,
     params: &SamplingParams,
 ) -> Option<SampledPath> {
-    if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
-        return None;
-    }
-    run_prm(space, start, goal, params, &mut NoRecord).0
+    run(Planner::Prm, space, start, goal, params, &mut NoRecord)?.0
 }
 
 /// PRM on valid input: the path if one was found, and how many steps ran (the samples, then one
@@ -660,9 +679,6 @@ pub fn trace<S: SampleSpace>(
     goal: Point,
     params: &SamplingParams,
 ) -> Option<SamplingTrace> {
-    if !valid(params) || !space.is_free(start) || !space.is_free(goal) {
-        return None;
-    }
     let mut out = SamplingTrace {
         samples: Vec::new(),
         nodes: Vec::new(),
@@ -671,11 +687,7 @@ pub fn trace<S: SampleSpace>(
         found_at: None,
         path: None,
     };
-    let (path, steps) = match planner {
-        Planner::Rrt => run_rrt(space, start, goal, params, &mut out),
-        Planner::RrtConnect => run_connect(space, start, goal, params, &mut out),
-        Planner::Prm => run_prm(space, start, goal, params, &mut out),
-    };
+    let (path, steps) = run(planner, space, start, goal, params, &mut out)?;
     out.steps = steps;
     out.found_at = path.is_some().then_some(steps);
     out.path = path;
