@@ -1,10 +1,11 @@
 //! A branch-free `(sin x, cos x)` for the product-of-exponentials kernels.
 //!
-//! The kinematics kernels spend most of their time in the sines and cosines of the joint angles
-//! (one pair per joint). The platform's `sin_cos` handles every argument up to `f64::MAX` with
-//! branches for its range reduction and its quadrant; joint angles are small numbers, evaluated a
-//! chain at a time, so a straight-line version lets the compiler interleave the joints. For
-//! `|x| ≤` [`REDUCED_RANGE`]:
+//! The sines and cosines of the joint angles (one pair per joint) are a large share of the
+//! kinematics kernels' time (a quarter of the space Jacobian's with glibc's `sincos`, more with the
+//! software `sin_cos` of the wasm build). The platform's `sin_cos` handles every argument up to
+//! `f64::MAX` with branches for its range reduction and its quadrant; joint angles are small
+//! numbers, evaluated a chain at a time, so a straight-line version lets the compiler evaluate the
+//! joints side by side in SIMD lanes. For `|x| ≤` [`REDUCED_RANGE`]:
 //!
 //! ```text
 //! k = round(x · 2/π),   r = x − k·π/2 ∈ [−π/4, π/4]      (Cody–Waite: π/2 = P₁ + P₂, P₁ with 33
