@@ -27,8 +27,34 @@ pub fn c_world(n: usize, theta1: f64, theta2: f64) -> Vec2 {
     )
 }
 
+/// The part of the segment `a → b` (world points) inside the picture `[0, n] × [−n, 0]`, if any
+/// (Liang–Barsky: the parameter interval where all four half-planes hold).
+pub fn clip_to_picture(n: usize, a: Vec2, b: Vec2) -> Option<(Vec2, Vec2)> {
+    #[expect(clippy::cast_precision_loss, reason = "n ≤ 256")]
+    let nf = n as f32;
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0_f32, 1.0_f32);
+    // Each side as p · t ≤ q: x ≥ 0, x ≤ n, y ≥ −n, y ≤ 0.
+    for (p, q) in [(-d.x, a.x), (d.x, nf - a.x), (-d.y, a.y + nf), (d.y, -a.y)] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let t = q / p;
+            if p < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+        }
+    }
+    (t0 <= t1).then(|| (a + d * t0, a + d * t1))
+}
+
 /// The shortest motion from `a` to `b` on the torus, as picture segments: one segment, or two when
-/// it crosses ±180° (out through one edge, back in through the opposite one).
+/// it crosses ±180° (out through one edge, back in through the opposite one), each clipped to the
+/// picture.
 pub fn torus_pieces(n: usize, a: (f64, f64), b: (f64, f64)) -> Vec<(Vec2, Vec2)> {
     #[expect(clippy::cast_precision_loss, reason = "n ≤ 256")]
     let cell = TAU / n as f64;
@@ -37,11 +63,15 @@ pub fn torus_pieces(n: usize, a: (f64, f64), b: (f64, f64)) -> Vec<(Vec2, Vec2)>
     let step = convert::vec2(d.0 / cell, d.1 / cell);
     let (wa, wb) = (c_world(n, a.0, a.1), c_world(n, b.0, b.1));
     let inside = |x: f64| x > -PI && x <= PI;
-    if inside(end.0) && inside(end.1) {
+    let pieces = if inside(end.0) && inside(end.1) {
         vec![(wa, wa + step)]
     } else {
         vec![(wa, wa + step), (wb - step, wb)]
-    }
+    };
+    pieces
+        .into_iter()
+        .filter_map(|(p, q)| clip_to_picture(n, p, q))
+        .collect()
 }
 
 /// A workspace obstacle (circle or convex polygon, world coordinates) filled and outlined.
@@ -87,7 +117,29 @@ mod tests {
         assert_eq!(near.len(), 1);
         let across = torus_pieces(8, (PI - 0.1, 0.0), (-PI + 0.1, 0.0));
         assert_eq!(across.len(), 2);
-        // Out through the right edge, in through the left one, each 0.1 rad beyond it.
-        assert!(across[0].1.x > 8.0 && across[1].0.x < 0.0);
+        // Out through the right edge, in through the left one, each clipped at the edge.
+        assert!((across[0].1.x - 8.0).abs() < 1e-4, "{across:?}");
+        assert!(across[1].0.x.abs() < 1e-4, "{across:?}");
+        assert!(
+            (across[0].0.y - across[0].1.y).abs() < 1e-4,
+            "θ2 does not change"
+        );
+    }
+
+    #[test]
+    fn clipping_keeps_what_is_inside_the_picture() {
+        let inside = (Vec2::new(1.0, -1.0), Vec2::new(3.0, -2.0));
+        assert_eq!(clip_to_picture(4, inside.0, inside.1), Some(inside));
+        let (a, b) =
+            clip_to_picture(4, Vec2::new(-2.0, -1.0), Vec2::new(2.0, -1.0)).expect("crosses");
+        assert_eq!((a, b), (Vec2::new(0.0, -1.0), Vec2::new(2.0, -1.0)));
+        assert_eq!(
+            clip_to_picture(4, Vec2::new(5.0, -1.0), Vec2::new(6.0, -2.0)),
+            None
+        );
+        assert_eq!(
+            clip_to_picture(4, Vec2::new(1.0, 1.0), Vec2::new(2.0, 0.5)),
+            None
+        );
     }
 }

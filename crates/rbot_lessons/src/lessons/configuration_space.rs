@@ -26,7 +26,7 @@ use rbot_scene::glam::Vec2;
 use rbot_scene::palette::Palette;
 use rbot_scene::{Camera2d, Painter2d, View2d, convert};
 
-use crate::cspace_view::{c_world, draw_obstacle};
+use crate::cspace_view::{c_world, clip_to_picture, draw_obstacle};
 use crate::exercise::Feedback;
 use crate::format;
 use crate::layout::{self, SidePanel};
@@ -1148,7 +1148,7 @@ impl ConfigurationSpace {
 }
 
 /// The path's world polyline, cut where a step crosses ±180°: each crossing step is drawn as two
-/// half steps, out through one edge and in through the opposite one.
+/// pieces, out to one edge and in from the opposite one.
 fn split_at_wrap(angles: &[(f64, f64)], n: usize) -> Vec<Vec<Vec2>> {
     let mut pieces: Vec<Vec<Vec2>> = Vec::new();
     let mut current: Vec<Vec2> = Vec::new();
@@ -1162,9 +1162,12 @@ fn split_at_wrap(angles: &[(f64, f64)], n: usize) -> Vec<Vec<Vec2>> {
                 #[expect(clippy::cast_precision_loss, reason = "N ≤ 256")]
                 let cell = convert::f(std::f64::consts::TAU / n as f64);
                 let step = convert::vec2(wrap_to_pi(a - pa), wrap_to_pi(b - pb)) / cell;
-                current.push(prev + step);
+                // The half steps end at the picture's edge.
+                let out = clip_to_picture(n, prev, prev + step).map_or(prev, |(_, e)| e);
+                let back = clip_to_picture(n, here - step, here).map_or(here, |(s, _)| s);
+                current.push(out);
                 pieces.push(std::mem::take(&mut current));
-                current.push(here - step);
+                current.push(back);
             }
         }
         current.push(here);
