@@ -508,6 +508,16 @@ fn for_each_exp(
     }
 }
 
+/// The entries of `j`, column-major, after resizing it to `6 × n` if needed (a reused matrix of
+/// the right size is not reallocated); `None` for `n = 0`.
+#[inline]
+fn jacobian_columns(j: &mut Matrix6xX<f64>, n: usize) -> Option<&mut [f64]> {
+    if j.ncols() != n {
+        *j = Matrix6xX::zeros(n);
+    }
+    (n > 0).then(|| j.as_mut_slice())
+}
+
 /// Column `i` of a screw list as six numbers, in place.
 #[inline]
 fn screw(screws: &Matrix6xX<f64>, i: usize) -> &[f64] {
@@ -559,13 +569,9 @@ pub fn space_jacobian(slist: &Matrix6xX<f64>, theta: &DVector<f64>) -> Matrix6xX
 pub fn space_jacobian_into(slist: &Matrix6xX<f64>, theta: &DVector<f64>, j: &mut Matrix6xX<f64>) {
     let n = slist.ncols();
     assert_eq!(theta.len(), n, "one joint value per screw axis");
-    if j.ncols() != n {
-        *j = Matrix6xX::zeros(n);
-    }
-    if n == 0 {
+    let Some(out) = jacobian_columns(j, n) else {
         return;
-    }
-    let out = j.as_mut_slice();
+    };
     out[..6].copy_from_slice(screw(slist, 0));
     // Joints counted from 0: once the exponentials of joints 0 to i are multiplied, column i + 1 is
     // the adjoint of that product applied to screw i + 1.
@@ -594,13 +600,9 @@ pub fn body_jacobian(blist: &Matrix6xX<f64>, theta: &DVector<f64>) -> Matrix6xX<
 pub fn body_jacobian_into(blist: &Matrix6xX<f64>, theta: &DVector<f64>, j: &mut Matrix6xX<f64>) {
     let n = blist.ncols();
     assert_eq!(theta.len(), n, "one joint value per screw axis");
-    if j.ncols() != n {
-        *j = Matrix6xX::zeros(n);
-    }
-    if n == 0 {
+    let Some(out) = jacobian_columns(j, n) else {
         return;
-    }
-    let out = j.as_mut_slice();
+    };
     out[6 * (n - 1)..].copy_from_slice(screw(blist, n - 1));
     // Joints counted from 0: once the exponentials e^{−[B]θ} of joints n − 1 down to i are
     // multiplied, column i − 1 is the adjoint of that product applied to screw i − 1.
@@ -659,13 +661,9 @@ impl ChainExps {
     /// If `slist` has fewer columns than there are exponentials.
     pub fn space_jacobian_into(&self, slist: &Matrix6xX<f64>, j: &mut Matrix6xX<f64>) {
         let n = self.exps.len();
-        if j.ncols() != n {
-            *j = Matrix6xX::zeros(n);
-        }
-        if n == 0 {
+        let Some(out) = jacobian_columns(j, n) else {
             return;
-        }
-        let out = j.as_mut_slice();
+        };
         out[..6].copy_from_slice(screw(slist, 0));
         let mut t = Frame::IDENTITY;
         for i in 0..n - 1 {
@@ -680,13 +678,9 @@ impl ChainExps {
     /// If `blist` has fewer columns than there are exponentials.
     pub fn body_jacobian_into(&self, blist: &Matrix6xX<f64>, j: &mut Matrix6xX<f64>) {
         let n = self.exps.len();
-        if j.ncols() != n {
-            *j = Matrix6xX::zeros(n);
-        }
-        if n == 0 {
+        let Some(out) = jacobian_columns(j, n) else {
             return;
-        }
-        let out = j.as_mut_slice();
+        };
         out[6 * (n - 1)..].copy_from_slice(screw(blist, n - 1));
         let mut t = Frame::IDENTITY;
         for i in (1..n).rev() {
