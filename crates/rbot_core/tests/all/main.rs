@@ -1,0 +1,29 @@
+//! rbot_core's integration tests, in one binary (one module per topic; one link instead of twenty).
+//!
+//! Known values derived by hand and seeded samples run natively and in Chromium (`wasm-pack test`);
+//! the proptest modules are native only. Shared checks are in `common`.
+
+#[cfg(target_arch = "wasm32")]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
+
+mod common;
+mod ik_known;
+mod ik_properties;
+mod known_mobility;
+mod known_planning;
+mod known_rigid;
+mod known_values;
+mod manipulability_3d;
+mod manipulability_3d_properties;
+mod mobility_properties;
+mod planning_properties;
+mod properties;
+mod rigid_properties;
+mod robot_properties;
+mod robots_known;
+mod sampled_ik;
+mod sampled_planning;
+mod sampled_properties;
+mod sampled_rigid;
+mod sampled_robots;
+mod sampling_trace;
