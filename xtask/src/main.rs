@@ -10,7 +10,8 @@
 //! - `bench`: run the benchmarks behind `BENCHMARKS.md`.
 //!
 //! Everything is fetched from crates.io, the npm registry and Debian only; tools are pinned and
-//! installed under `target/tools`, so a second run reuses them.
+//! compiled once per machine into a versioned cache outside the clone (`~/.cache/rbot/tools/`), so
+//! a second run, and a second clone, reuse them.
 
 #![allow(clippy::print_stdout, reason = "a command-line tool reports on stdout")]
 

@@ -222,12 +222,38 @@ fn count_passed(output: &str) -> usize {
         .sum()
 }
 
-/// The browser test binaries of rbot_core that must each run tests: the unit tests, and the known
-/// values and seeded samples of the planar, rigid-body, planning and robot (presets, URDF) modules
-/// (`known_values`, `sampled_properties`, `known_rigid`, `sampled_rigid`, `known_planning`,
-/// `sampled_planning`, `robots_known`, `sampled_robots`) and the inverse kinematics' seeded samples
-/// (`sampled_ik`); the proptest files are native only and empty on wasm.
-const BROWSER_TEST_BINARIES: usize = 10;
+/// The modules of rbot_core's integration-test binary (`tests/all/`) that run in the browser, each of
+/// which must report passed tests there: the known values and seeded samples of the planar,
+/// rigid-body, planning, robot (presets, URDF), inverse-kinematics, mobility and spatial
+/// manipulability checks. The proptest modules are native only and empty on wasm.
+const BROWSER_MODULES: &[&str] = &[
+    "ik_known",
+    "known_mobility",
+    "known_planning",
+    "known_rigid",
+    "known_values",
+    "manipulability_3d",
+    "robots_known",
+    "sampled_ik",
+    "sampled_planning",
+    "sampled_properties",
+    "sampled_rigid",
+    "sampled_robots",
+];
+
+/// The modules of [`BROWSER_MODULES`] with no `test <module>::… ... ok` line in `output`.
+fn browser_modules_missing(output: &str) -> Vec<&'static str> {
+    BROWSER_MODULES
+        .iter()
+        .copied()
+        .filter(|m| {
+            let prefix = format!("test {m}::");
+            !output
+                .lines()
+                .any(|l| l.trim_start().starts_with(&prefix) && l.trim_end().ends_with("ok"))
+        })
+        .collect()
+}
 
 fn browser_unit_tests() -> Result<String, String> {
     let mut c = cmd("wasm-pack");
@@ -251,16 +277,17 @@ fn browser_unit_tests() -> Result<String, String> {
     if !ok {
         return Err(format!("browser tests failed ({passed} passed)"));
     }
-    let binaries_with_tests = out
-        .lines()
-        .filter(|l| l.contains("test result: ok.") && count_passed(l) > 0)
-        .count();
-    if binaries_with_tests < BROWSER_TEST_BINARIES {
+    let missing = browser_modules_missing(&out);
+    if !missing.is_empty() {
         return Err(format!(
-            "only {binaries_with_tests} browser test binaries ran tests ({passed} tests); expected {BROWSER_TEST_BINARIES}"
+            "these test modules ran no test in the browser: {} ({passed} tests passed)",
+            missing.join(", ")
         ));
     }
-    Ok(format!("{passed} tests passed in Chromium"))
+    Ok(format!(
+        "{passed} tests passed in Chromium ({} modules)",
+        BROWSER_MODULES.len()
+    ))
 }
 
 fn end_to_end(site: &std::path::Path) -> Result<String, String> {
@@ -290,7 +317,7 @@ fn end_to_end(site: &std::path::Path) -> Result<String, String> {
 
 #[cfg(test)]
 mod tests {
-    use super::count_passed;
+    use super::{BROWSER_MODULES, browser_modules_missing, count_passed};
 
     #[test]
     fn counts_passed_tests_over_binaries() {
@@ -298,5 +325,21 @@ mod tests {
                    test result: FAILED. 0 passed; 1 failed";
         assert_eq!(count_passed(out), 13);
         assert_eq!(count_passed("nothing"), 0);
+    }
+
+    #[test]
+    fn every_browser_module_must_have_passed_a_test() {
+        let all = BROWSER_MODULES
+            .iter()
+            .map(|m| format!("test {m}::some_test ... ok"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        assert!(browser_modules_missing(&all).is_empty());
+        let failed = all.replace(
+            "test known_values::some_test ... ok",
+            "test known_values::some_test ... FAILED",
+        );
+        assert_eq!(browser_modules_missing(&failed), vec!["known_values"]);
+        assert_eq!(browser_modules_missing("").len(), BROWSER_MODULES.len());
     }
 }

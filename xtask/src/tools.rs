@@ -1,7 +1,8 @@
 //! Installing what the builds and tests need, idempotently and only from package registries:
-//! the wasm32 target (rustup), pinned `wasm-bindgen-cli` and `wasm-pack` (crates.io, into
-//! `target/tools`), Debian packages (Chromium, ChromeDriver, Mesa's lavapipe), and the npm packages
-//! of the browser tests (from the committed `package-lock.json`).
+//! the wasm32 target (rustup), pinned `wasm-bindgen-cli` and `wasm-pack` (compiled from crates.io
+//! once per machine into a versioned cache outside the clone, [`util::tools_cache`]), Debian
+//! packages (Chromium, ChromeDriver, Mesa's lavapipe), and the npm packages of the browser tests
+//! (from the committed `package-lock.json`).
 
 use std::path::Path;
 
@@ -78,58 +79,137 @@ fn check_lockfile_pin() -> Result<(), String> {
     Err("Cargo.lock has no wasm-bindgen entry".to_owned())
 }
 
-fn tool_version(program: &str) -> Option<String> {
-    output(program, &["--version"]).map(|s| s.trim().to_owned())
+/// A tool compiled from crates.io at an exact version.
+pub struct PinnedTool {
+    /// The program whose `--version` must print `"{program} {version}"`.
+    pub program: &'static str,
+    /// The crate that provides it.
+    pub krate: &'static str,
+    /// The exact version.
+    pub version: &'static str,
+    /// Whether `cargo install --locked` works for this release.
+    pub locked: bool,
+    /// Extra `cargo install` arguments.
+    pub install_args: &'static [&'static str],
 }
 
-/// Installs `krate` at exactly `version` into `target/tools` with `cargo install`, unless `program
-/// --version` already prints `"{program} {version}"`, then checks that it does.
-fn ensure_cargo_tool(
-    program: &str,
-    krate: &str,
-    version: &str,
-    locked: bool,
-) -> Result<(), String> {
-    let want = format!("{program} {version}");
-    if tool_version(program).as_deref() == Some(want.as_str()) {
+/// The wasm-bindgen CLI (`wasm-bindgen`, `wasm-bindgen-test-runner`). `--locked` fails for this
+/// release (a locked dependency is missing from the registry). Without default features it has no
+/// TLS stack (rustls and aws-lc-rs are a third of its build): it never downloads anything here.
+pub const WASM_BINDGEN: PinnedTool = PinnedTool {
+    program: "wasm-bindgen",
+    krate: "wasm-bindgen-cli",
+    version: WASM_BINDGEN_VERSION,
+    locked: false,
+    install_args: &["--no-default-features"],
+};
+
+/// wasm-pack, for `wasm-pack test --headless --chrome`.
+pub const WASM_PACK: PinnedTool = PinnedTool {
+    program: "wasm-pack",
+    krate: "wasm-pack",
+    version: WASM_PACK_VERSION,
+    locked: true,
+    install_args: &[],
+};
+
+/// Every pinned tool; their `bin` folders go first on `PATH` ([`util::path_with_tools`]).
+pub const PINNED: &[PinnedTool] = &[WASM_BINDGEN, WASM_PACK];
+
+/// The version line `program --version` prints when run from `dir/bin`.
+fn installed_version(dir: &Path, program: &str) -> Option<String> {
+    let out = std::process::Command::new(dir.join("bin").join(program))
+        .arg("--version")
+        .output()
+        .ok()?;
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).trim().to_owned())
+}
+
+/// Makes sure `tool` is in its cache folder ([`util::tool_dir`]), checked by running it: an absent,
+/// broken or other-version install is rebuilt. The build goes to a private temporary folder that is
+/// renamed into place only when it works, so an interrupted install (or two clones installing at
+/// once) never leaves a half-installed tool to be trusted.
+fn ensure_cargo_tool(tool: &PinnedTool) -> Result<(), String> {
+    let want = format!("{} {}", tool.program, tool.version);
+    let dir = util::tool_dir(tool.krate, tool.version);
+    if installed_version(&dir, tool.program).as_deref() == Some(want.as_str()) {
         return Ok(());
     }
-    println!("setup: installing {krate} {version} (a few minutes, once)");
+    let cache = util::tools_cache();
+    std::fs::create_dir_all(&cache).map_err(|e| format!("create {}: {e}", cache.display()))?;
+    let staging = cache.join(format!(
+        ".{}-{}.partial-{}",
+        tool.krate,
+        tool.version,
+        std::process::id()
+    ));
+    std::fs::remove_dir_all(&staging).ok();
+    println!(
+        "setup: compiling {} {} into {} (a few minutes, once per machine)",
+        tool.krate,
+        tool.version,
+        dir.display()
+    );
     let mut c = cargo();
     c.args([
         "install",
-        krate,
+        tool.krate,
         "--version",
-        &format!("={version}"),
+        &format!("={}", tool.version),
         "--root",
     ])
-    .arg(util::tools_root())
-    .env("CARGO_TARGET_DIR", util::target_dir().join("tools-build"));
-    if locked {
+    .arg(&staging)
+    .args(tool.install_args)
+    // The tools' own build: optimised enough for what they do (rewrite one .wasm, drive a browser),
+    // much faster to compile than opt-level 3.
+    .env("CARGO_PROFILE_RELEASE_OPT_LEVEL", "1")
+    .env("CARGO_TARGET_DIR", staging.join("build"));
+    if tool.locked {
         c.arg("--locked");
     }
-    exec(c)?;
-    match tool_version(program) {
+    let built = exec(c);
+    std::fs::remove_dir_all(staging.join("build")).ok();
+    if let Err(e) = built {
+        std::fs::remove_dir_all(&staging).ok();
+        return Err(e);
+    }
+    match installed_version(&staging, tool.program) {
+        Some(v) if v == want => {}
+        other => {
+            std::fs::remove_dir_all(&staging).ok();
+            return Err(format!(
+                "{} --version gives {other:?} after installing {want}",
+                tool.program
+            ));
+        }
+    }
+    // Another clone may have finished first; theirs is as good as ours.
+    std::fs::remove_dir_all(&dir).ok();
+    if let Err(e) = std::fs::rename(&staging, &dir) {
+        std::fs::remove_dir_all(&staging).ok();
+        if installed_version(&dir, tool.program).as_deref() != Some(want.as_str()) {
+            return Err(format!("move {} into {}: {e}", tool.krate, dir.display()));
+        }
+    }
+    match installed_version(&dir, tool.program) {
         Some(v) if v == want => Ok(()),
         other => Err(format!(
-            "{program} --version gives {other:?} after installing {want}"
+            "{} --version gives {other:?} in {}",
+            tool.program,
+            dir.display()
         )),
     }
 }
 
 fn ensure_wasm_bindgen() -> Result<(), String> {
-    // `--locked` fails for this release: a locked dependency is missing from the registry.
-    ensure_cargo_tool(
-        "wasm-bindgen",
-        "wasm-bindgen-cli",
-        WASM_BINDGEN_VERSION,
-        false,
-    )
+    ensure_cargo_tool(&WASM_BINDGEN)
 }
 
 /// The pinned wasm-pack (for `wasm-pack test --headless --chrome`).
 pub fn ensure_wasm_pack() -> Result<(), String> {
-    ensure_cargo_tool("wasm-pack", "wasm-pack", WASM_PACK_VERSION, true)
+    ensure_cargo_tool(&WASM_PACK)
 }
 
 fn debian_package_installed(name: &str) -> bool {

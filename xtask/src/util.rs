@@ -15,14 +15,39 @@ pub fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from)
 }
 
-/// Where pinned tools are installed (`cargo install --root`).
-pub fn tools_root() -> PathBuf {
-    target_dir().join("tools")
+/// The per-machine cache of pinned tools, outside any clone, so that every clone on the machine
+/// reuses one build: `$RBOT_TOOLS_CACHE` if set, else `$XDG_CACHE_HOME/rbot/tools`, else
+/// `~/.cache/rbot/tools`; `target/tools` of this clone only when there is no home folder.
+pub fn tools_cache() -> PathBuf {
+    let non_empty = |k: &str| {
+        std::env::var_os(k)
+            .filter(|v| !v.is_empty())
+            .map(PathBuf::from)
+    };
+    if let Some(dir) = non_empty("RBOT_TOOLS_CACHE") {
+        return dir;
+    }
+    if let Some(dir) = non_empty("XDG_CACHE_HOME") {
+        return dir.join("rbot").join("tools");
+    }
+    match non_empty("HOME") {
+        Some(home) => home.join(".cache").join("rbot").join("tools"),
+        None => target_dir().join("tools"),
+    }
 }
 
-/// `PATH` with the pinned tools first.
+/// Where one pinned tool lives: `<cache>/<crate>-<version>` (`cargo install --root`), its programs
+/// in `bin/`. Keyed by crate and version, so another version is another folder.
+pub fn tool_dir(krate: &str, version: &str) -> PathBuf {
+    tools_cache().join(format!("{krate}-{version}"))
+}
+
+/// `PATH` with the pinned tools' `bin` folders first.
 pub fn path_with_tools() -> std::ffi::OsString {
-    let mut paths = vec![tools_root().join("bin")];
+    let mut paths: Vec<PathBuf> = crate::tools::PINNED
+        .iter()
+        .map(|t| tool_dir(t.krate, t.version).join("bin"))
+        .collect();
     if let Some(p) = std::env::var_os("PATH") {
         paths.extend(std::env::split_paths(&p));
     }
