@@ -2,6 +2,9 @@
 
 use egui::{RichText, Ui};
 
+use crate::space::{self, SEED_KEY, SplitMix64};
+use crate::url_state::{ParamIssue, Query};
+
 /// Longest answer a student can type (or paste) into an exercise box.
 pub const MAX_ANSWER_CHARS: usize = 40;
 
@@ -30,6 +33,86 @@ pub struct ExerciseState {
     pub input: String,
     /// The verdict of the last check, cleared when the input changes.
     pub feedback: Option<Feedback>,
+}
+
+/// The seed of a lesson's seeded exercises: the same seed always draws the same instance, it is kept
+/// in the URL as `seed=` (left out while it equals the lesson's default, so a first visit's link stays
+/// short), and "New exercise" draws the next one with [`space::next_seed`].
+///
+/// ```
+/// use rbot_lessons::exercise::ExerciseSeed;
+/// use rbot_lessons::Query;
+/// let mut seed = ExerciseSeed::new(1);
+/// let mut out = Vec::new();
+/// seed.push_param(&mut out);
+/// assert!(out.is_empty(), "the default seed is not written");
+/// seed.advance();
+/// seed.push_param(&mut out);
+/// let mut read = ExerciseSeed::new(1);
+/// let mut issues = Vec::new();
+/// read.read_param(&Query::from_pairs(out), &mut issues);
+/// assert_eq!((read, issues.len()), (seed, 0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ExerciseSeed {
+    value: u64,
+    default: u64,
+}
+
+impl ExerciseSeed {
+    /// The seed of a first visit, `default`.
+    pub const fn new(default: u64) -> Self {
+        Self {
+            value: default,
+            default,
+        }
+    }
+
+    /// The current seed.
+    pub fn get(self) -> u64 {
+        self.value
+    }
+
+    /// Sets the seed (a test, or a lesson restoring a state).
+    pub fn set(&mut self, seed: u64) {
+        self.value = seed;
+    }
+
+    /// Draws the next exercise: the seed becomes [`space::next_seed`] of itself.
+    pub fn advance(&mut self) {
+        self.value = space::next_seed(self.value);
+    }
+
+    /// A generator for this seed's instance.
+    pub fn rng(self) -> SplitMix64 {
+        SplitMix64::new(self.value)
+    }
+
+    /// Appends `seed=` to a lesson's URL state unless the seed is the default.
+    pub fn push_param(self, out: &mut Vec<(String, String)>) {
+        if self.value != self.default {
+            out.push((SEED_KEY.to_owned(), self.value.to_string()));
+        }
+    }
+
+    /// Applies `seed=` of `query` (if any), or reports why it was ignored ([`space::parse_seed`]).
+    pub fn read_param(&mut self, query: &Query, issues: &mut Vec<ParamIssue>) {
+        space::read_seed(query, &mut self.value, issues);
+    }
+
+    /// A "New exercise" button (with `hover` as its tooltip, if not empty); when pressed the seed
+    /// advances and `true` is returned, so the lesson clears its answers.
+    pub fn new_exercise_button(&mut self, ui: &mut Ui, text: &str, hover: &str) -> bool {
+        let mut button = ui.button(text);
+        if !hover.is_empty() {
+            button = button.on_hover_text(hover);
+        }
+        let pressed = button.clicked();
+        if pressed {
+            self.advance();
+        }
+        pressed
+    }
 }
 
 /// Parses a typed number, accepting a trailing degree sign and a comma as decimal separator.
@@ -188,6 +271,25 @@ mod tests {
         assert_eq!(parse_answer("ninety"), None);
         assert_eq!(parse_answer("NaN"), None);
         assert_eq!(parse_answer(""), None);
+    }
+
+    #[test]
+    fn a_seed_round_trips_and_bad_seeds_are_reported() {
+        let mut seed = ExerciseSeed::new(7);
+        seed.advance();
+        assert_ne!(seed.get(), 7);
+        let mut out = Vec::new();
+        seed.push_param(&mut out);
+        assert_eq!(out, vec![(SEED_KEY.to_owned(), seed.get().to_string())]);
+        let mut back = ExerciseSeed::new(7);
+        let mut issues = Vec::new();
+        back.read_param(&Query::from_pairs(out), &mut issues);
+        assert!(issues.is_empty(), "{issues:?}");
+        assert_eq!(back, seed);
+        let (q, _) = Query::parse("seed=-3");
+        back.read_param(&q, &mut issues);
+        assert_eq!(issues.len(), 1, "a negative seed is reported");
+        assert_eq!(back, seed, "and the seed kept");
     }
 
     #[test]

@@ -14,6 +14,7 @@ pub mod files;
 pub mod format;
 pub mod layout;
 pub mod lessons;
+pub mod playback;
 pub mod registry;
 pub mod robot_view;
 pub mod space;

@@ -2,7 +2,7 @@
 //! place where `f64` becomes `f32`), the camera as a URL parameter, matrix and vector widgets, a
 //! seeded random generator for exercises, and the standard scene furniture (grid, world frame).
 
-use egui::{RichText, Ui};
+use egui::Ui;
 use nalgebra::{Matrix3, Matrix4, SMatrix, Vector3};
 use rbot_scene::convert;
 use rbot_scene::glam::{Affine3A, Mat3, Vec3};
@@ -139,19 +139,7 @@ pub fn matrix_grid<const R: usize, const C: usize>(
     m: &SMatrix<f64, R, C>,
     decimals: usize,
 ) {
-    egui::Frame::group(ui.style()).show(ui, |ui| {
-        egui::Grid::new(id_salt)
-            .num_columns(C)
-            .spacing([10.0, 2.0])
-            .show(ui, |ui| {
-                for r in 0..R {
-                    for c in 0..C {
-                        ui.label(RichText::new(format::fixed(m[(r, c)], decimals)).monospace());
-                    }
-                    ui.end_row();
-                }
-            });
-    });
+    crate::widgets::matrix_grid_ui(ui, id_salt, m, decimals, None);
 }
 
 /// A vector written `(x, y, z)` with 3 decimals.

@@ -382,6 +382,73 @@ pub fn read_flag(query: &Query, key: &str, target: &mut bool, issues: &mut Vec<P
     }
 }
 
+/// Reads `key=` as one of `choices` (`(text, value)` pairs, compared after trimming); anything else
+/// is reported with the list of accepted texts ("must be space or body", "must be one of a, b, …").
+///
+/// ```
+/// use rbot_lessons::url_state::{read_choice, Query};
+/// let (q, _) = Query::parse("form=body&mode=7");
+/// let mut issues = Vec::new();
+/// let forms = [("space", 0), ("body", 1)];
+/// assert_eq!(read_choice(&q, "form", &forms, &mut issues), Some(1));
+/// assert_eq!(read_choice(&q, "mode", &forms, &mut issues), None);
+/// assert_eq!(issues[0].reason, "must be space or body");
+/// ```
+pub fn read_choice<T: Copy>(
+    query: &Query,
+    key: &str,
+    choices: &[(&str, T)],
+    issues: &mut Vec<ParamIssue>,
+) -> Option<T> {
+    read_param(query, key, issues, |v| {
+        let v = v.trim();
+        choices
+            .iter()
+            .find(|(text, _)| *text == v)
+            .map(|&(_, value)| value)
+            .ok_or_else(|| choice_reason(choices.iter().map(|(text, _)| *text)))
+    })
+}
+
+/// "must be a or b", "must be a, b or c" (up to four choices), "must be one of a, b, c, d, e".
+pub fn choice_reason<'a>(texts: impl IntoIterator<Item = &'a str>) -> String {
+    let texts: Vec<&str> = texts.into_iter().collect();
+    match texts.as_slice() {
+        [] => "no value is accepted".to_owned(),
+        [one] => format!("must be {one}"),
+        [init @ .., last] if texts.len() <= 4 => format!("must be {} or {last}", init.join(", ")),
+        all => format!("must be one of {}", all.join(", ")),
+    }
+}
+
+/// Reads `key=` as `len` angles in degrees within `range_deg` ([`parse_list`]) and returns them in
+/// radians; a bad value is reported as “`what`: reason”. The inverse of [`angles_to_param`].
+///
+/// ```
+/// use rbot_lessons::url_state::{angles_to_param, read_angles_deg, Query};
+/// let q = Query::from_pairs(vec![("q".into(), angles_to_param(&[std::f64::consts::FRAC_PI_2, 0.0], 4))]);
+/// let mut issues = Vec::new();
+/// let rad = read_angles_deg(&q, "q", 2, -360.0..=360.0, "joint angles (degrees)", &mut issues).unwrap();
+/// assert!((rad[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12 && rad[1] == 0.0);
+/// ```
+pub fn read_angles_deg(
+    query: &Query,
+    key: &str,
+    len: usize,
+    range_deg: std::ops::RangeInclusive<f64>,
+    what: &str,
+    issues: &mut Vec<ParamIssue>,
+) -> Option<Vec<f64>> {
+    read_list(query, key, len, range_deg, what, issues)
+        .map(|deg| deg.into_iter().map(f64::to_radians).collect())
+}
+
+/// Angles given in radians, written in degrees with `decimals` decimals ([`format_list`]): what
+/// [`read_angles_deg`] reads back.
+pub fn angles_to_param(rad: &[f64], decimals: usize) -> String {
+    format_list(rad.iter().map(|a| a.to_degrees()), decimals)
+}
+
 #[cfg(test)]
 #[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {
@@ -449,6 +516,35 @@ mod tests {
                 .contains("entry 2")
         );
         assert!(parse_list(&"1,".repeat(100), 3, 0.0..=5.0).is_err());
+    }
+
+    #[test]
+    fn choices_and_angles() {
+        let (q, _) = Query::parse("a=%20x%20&b=y&deg=90,-45");
+        let mut issues = Vec::new();
+        assert_eq!(
+            read_choice(&q, "a", &[("x", 1), ("z", 2)], &mut issues),
+            Some(1)
+        );
+        assert_eq!(
+            read_choice(&q, "b", &[("x", 1), ("z", 2)], &mut issues),
+            None
+        );
+        assert_eq!(read_choice(&q, "missing", &[("x", 1)], &mut issues), None);
+        assert_eq!(issues.len(), 1, "{issues:?}");
+        assert_eq!(issues[0].reason, "must be x or z");
+        assert_eq!(choice_reason(["a", "b", "c"]), "must be a, b or c");
+        assert_eq!(
+            choice_reason(["a", "b", "c", "d", "e"]),
+            "must be one of a, b, c, d, e"
+        );
+        let rad = read_angles_deg(&q, "deg", 2, -180.0..=180.0, "angles", &mut issues).unwrap();
+        assert_eq!(angles_to_param(&rad, 4), "90,-45");
+        assert!(read_angles_deg(&q, "deg", 3, -180.0..=180.0, "angles", &mut issues).is_none());
+        assert!(
+            issues[1].reason.starts_with("angles: expected 3"),
+            "{issues:?}"
+        );
     }
 
     #[test]

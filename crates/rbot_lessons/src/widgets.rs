@@ -1,15 +1,19 @@
-//! Small UI pieces shared by lessons: matrices, labelled values, notices.
+//! Small UI pieces shared by lessons: matrices and equations with live numbers, blocks laid out in
+//! rows, labelled values, tables, legends, notices.
 
 use egui::{Color32, RichText, Ui};
+use nalgebra::{Dim, Matrix, RawStorage};
 
 use crate::format;
 
-/// Shows a matrix as a grid of right-aligned monospace numbers with a fixed number of decimals (so
-/// rounding noise such as `1e-16` reads as `0.000`), optionally highlighting one column.
-pub fn matrix_ui(
+/// Shows a matrix as a grid of monospace numbers with `decimals` decimals (so rounding noise such
+/// as `1e-16` reads as `0.000`; entries that are not finite are shown as they are, `NaN`, `inf`,
+/// never hidden), optionally highlighting one column. Any nalgebra matrix: fixed-size or dynamic.
+pub fn matrix_grid_ui<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
     ui: &mut Ui,
     id_salt: &str,
-    m: &nalgebra::DMatrix<f64>,
+    m: &Matrix<f64, R, C, S>,
+    decimals: usize,
     highlight_col: Option<usize>,
 ) {
     let highlight = ui.visuals().selection.bg_fill;
@@ -20,7 +24,7 @@ pub fn matrix_ui(
             .show(ui, |ui| {
                 for r in 0..m.nrows() {
                     for c in 0..m.ncols() {
-                        let text = RichText::new(format::fixed(m[(r, c)], 3)).monospace();
+                        let text = RichText::new(format::fixed(m[(r, c)], decimals)).monospace();
                         if highlight_col == Some(c) {
                             egui::Frame::NONE
                                 .fill(highlight)
@@ -32,6 +36,101 @@ pub fn matrix_ui(
                     ui.end_row();
                 }
             });
+    });
+}
+
+/// A matrix with 3 decimals, optionally highlighting one column ([`matrix_grid_ui`]).
+pub fn matrix_ui(
+    ui: &mut Ui,
+    id_salt: &str,
+    m: &nalgebra::DMatrix<f64>,
+    highlight_col: Option<usize>,
+) {
+    matrix_grid_ui(ui, id_salt, m, 3, highlight_col);
+}
+
+/// Lays out `count` blocks of `width` points side by side, as many per row as fit, each block drawn
+/// by `block(ui, index)` in its own vertical layout (top-aligned rows).
+pub fn blocks_in_rows(
+    ui: &mut Ui,
+    count: usize,
+    width: f32,
+    mut block: impl FnMut(&mut Ui, usize),
+) {
+    let spacing = ui.spacing().item_spacing.x;
+    let fit = ((ui.available_width() + spacing) / (width + spacing)).floor();
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "a small non-negative count of blocks per row"
+    )]
+    let per_row = (fit.max(1.0) as usize).max(1);
+    let mut i = 0;
+    while i < count {
+        ui.horizontal_top(|ui| {
+            for j in i..(i + per_row).min(count) {
+                ui.vertical(|ui| {
+                    ui.set_width(width);
+                    block(ui, j);
+                });
+            }
+        });
+        i += per_row;
+    }
+}
+
+/// One term of an equation with live numbers ([`matrix_equation_ui`]): a caption over a matrix,
+/// and the operator written after it (`"·"`, `"="`, `"+"`, or nothing).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MatrixTerm {
+    /// The symbol or name above the matrix (e.g. `"R_z(30°)"`, `"g_s1"`).
+    pub caption: String,
+    /// The numbers.
+    pub matrix: nalgebra::DMatrix<f64>,
+    /// What follows the matrix (empty for the last term).
+    pub op: &'static str,
+}
+
+impl MatrixTerm {
+    /// A term showing `m` under `caption`, with no operator after it.
+    pub fn new<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+        caption: impl Into<String>,
+        m: &Matrix<f64, R, C, S>,
+    ) -> Self {
+        Self {
+            caption: caption.into(),
+            matrix: nalgebra::DMatrix::from_fn(m.nrows(), m.ncols(), |r, c| m[(r, c)]),
+            op: "",
+        }
+    }
+
+    /// The same term followed by `op`.
+    #[must_use]
+    pub fn then(mut self, op: &'static str) -> Self {
+        self.op = op;
+        self
+    }
+}
+
+/// An equation with live numbers: each term's caption above its matrix ([`matrix_grid_ui`] with
+/// `decimals`), the operator to its right, the terms wrapped into rows of blocks `block_width`
+/// points wide ([`blocks_in_rows`]). Grid ids are `{id_salt}_{index}`.
+pub fn matrix_equation_ui(
+    ui: &mut Ui,
+    id_salt: &str,
+    terms: &[MatrixTerm],
+    decimals: usize,
+    block_width: f32,
+) {
+    blocks_in_rows(ui, terms.len(), block_width, |ui, i| {
+        let term = &terms[i];
+        ui.label(term.caption.as_str());
+        ui.horizontal(|ui| {
+            matrix_grid_ui(ui, &format!("{id_salt}_{i}"), &term.matrix, decimals, None);
+            if !term.op.is_empty() {
+                ui.label(RichText::new(term.op).size(18.0));
+            }
+        });
     });
 }
 

@@ -29,9 +29,10 @@ use rbot_scene::view3d::{
 use crate::exercise::{ExerciseState, Feedback, MAX_ANSWER_CHARS, parse_answer};
 use crate::format;
 use crate::layout::{self, SidePanel};
-use crate::lessons::rotation_composition::{angle_between, blocks_in_rows};
+use crate::lessons::rotation_composition::angle_between;
 use crate::space::{self, SEED_KEY, SplitMix64};
 use crate::url_state::{ParamIssue, Query, format_list, read_list};
+use crate::widgets::blocks_in_rows;
 use crate::widgets::{Notice, notice_ui, value_row};
 use crate::{Chapter, Lesson};
 

@@ -27,7 +27,7 @@ use crate::format;
 use crate::layout::{self, SidePanel};
 use crate::space::{self, SEED_KEY, SplitMix64};
 use crate::url_state::{ParamIssue, Query, format_number, parse_number, read_flag};
-use crate::widgets::{Notice, notice_ui, value_row};
+use crate::widgets::{Notice, blocks_in_rows, notice_ui, value_row};
 use crate::{Chapter, Lesson};
 
 /// The lesson id (URL slug, snapshot name).
@@ -1071,36 +1071,6 @@ impl RotationComposition {
 
 /// Width of one matrix block (a 3 × 3 grid with 3 decimals, its title and an operator).
 const BLOCK_WIDTH: f32 = 230.0;
-
-/// Lays out `count` blocks `width` points wide in as many rows as the available width needs (a
-/// wrapping layout that knows the blocks' width in advance; also used by `euler_angles`).
-pub(crate) fn blocks_in_rows(
-    ui: &mut Ui,
-    count: usize,
-    width: f32,
-    mut block: impl FnMut(&mut Ui, usize),
-) {
-    let spacing = ui.spacing().item_spacing.x;
-    let fit = ((ui.available_width() + spacing) / (width + spacing)).floor();
-    #[expect(
-        clippy::cast_possible_truncation,
-        clippy::cast_sign_loss,
-        reason = "a small non-negative count of blocks per row"
-    )]
-    let per_row = (fit.max(1.0) as usize).max(1);
-    let mut i = 0;
-    while i < count {
-        ui.horizontal_top(|ui| {
-            for j in i..(i + per_row).min(count) {
-                ui.vertical(|ui| {
-                    ui.set_width(width);
-                    block(ui, j);
-                });
-            }
-        });
-        i += per_row;
-    }
-}
 
 #[derive(Clone, Copy)]
 enum RowAction {
