@@ -317,6 +317,12 @@ impl Clock {
         }
     }
 
+    /// Changes how many seconds of play advance `t` by one (e.g. a path's duration that depends on
+    /// its length); `t` stays.
+    pub fn set_secs_per_unit(&mut self, secs_per_unit: f64) {
+        self.secs_per_unit = secs_per_unit;
+    }
+
     /// The range of `t`.
     pub fn range(&self) -> RangeInclusive<f64> {
         self.range.clone()
