@@ -10,9 +10,8 @@
 //! - `f64` becomes `f32` only in [`convert`] (matrices arrive column-major, nalgebra's order), so this
 //!   crate needs no nalgebra and no `rbot_core`.
 //! - Non-finite geometry is never drawn as garbage: the 3D scene drops and counts items with a `NaN`
-//!   or infinite coordinate (the viewport says how many), the 2D painter skips ellipses whose axes are
-//!   not finite, so
-//!   a lesson can tell the student why something is missing.
+//!   or infinite coordinate (the viewport says how many), the 2D painter skips ellipses whose axes
+//!   are not finite, so a lesson can tell the student why something is missing.
 //! - The 3D shader keeps to what WebGL2 runs (uniforms, vertex and instance buffers; no storage
 //!   buffers, no compute); a test translates it to GLSL ES 3.00.
 //!
