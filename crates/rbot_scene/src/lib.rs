@@ -6,7 +6,7 @@
 //!
 //! ## Conventions
 //! - World coordinates are metres, `f32`; the 2D view has `y` up, the 3D view `z` up. Transforms are
-//!   named `screen_from_world`, `view_from_world`, … and are [`glam`] types.
+//!   named `screen_from_world`, `clip_from_world`, `world_from_box`, … and are [`glam`] types.
 //! - `f64` becomes `f32` only in [`convert`] (matrices arrive column-major, nalgebra's order), so this
 //!   crate needs no nalgebra and no `rbot_core`.
 //! - Non-finite geometry is never drawn as garbage: the 3D scene drops and counts items with a `NaN`
