@@ -4,6 +4,17 @@
 //! `mesa-vulkan-drivers`), never on a hardware GPU and never on OSMesa, so that the PNGs are the same
 //! on every machine. [`lavapipe_setup`] refuses any other adapter with a message saying what to install.
 //! Sizes, pixels-per-point and theme are fixed here so that every snapshot is taken the same way.
+//!
+//! ## Conventions
+//! - Every harness is built with [`harness_builder`]: lavapipe, 1 pixel per point, the dark theme,
+//!   rbot's fonts, the 3D renderer installed; sizes are [`WIDE`] (the app, wide lessons) or [`NARROW`]
+//!   (embedded widgets).
+//! - Pointer drags are real events ([`drag`]): press, several moves, release — as egui needs to see a
+//!   drag and as a student makes one.
+//!
+//! ## Contents
+//! [`is_lavapipe`], [`lavapipe_setup`] and [`lavapipe_renderer`] (the adapter rule), [`harness_builder`],
+//! [`drag`], [`WIDE`], [`NARROW`].
 
 use std::sync::Arc;
 
