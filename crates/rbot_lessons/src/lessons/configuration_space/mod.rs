@@ -45,6 +45,7 @@ pub use exercise::ExerciseInstance;
 pub use model::Preset;
 use model::{Built, Planned};
 pub use scene::Tool;
+pub(crate) use scene::draw_arm;
 pub use state::{obstacles_from_param, obstacles_to_param};
 
 /// The lesson id (URL slug, snapshot name).

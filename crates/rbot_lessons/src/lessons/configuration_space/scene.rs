@@ -356,8 +356,8 @@ pub(super) fn c_obstacle_colors(space: &CSpace) -> CellColors {
 
 /// The 2R arm given by its base, elbow and tip (world points): links filled with `fill` and
 /// outlined with `outline`; `solid` adds the ground at the base and the joints and tip discs (a
-/// faint "ghost" arm leaves them out).
-fn draw_arm(
+/// faint "ghost" arm leaves them out). The `sampling_planners` lesson draws its arm with it too.
+pub(crate) fn draw_arm(
     p: &Painter2d,
     arm: &[(f64, f64); 3],
     fill: Color32,
