@@ -238,7 +238,7 @@ fn stepping_newton_raphson_shrinks_the_error_and_converges() {
         last = (w, v);
     }
     assert!(h.query_by_label_contains("Converged after").is_none());
-    click(&mut h, "Run to end");
+    click(&mut h, "To the end");
     let (k, w, v) = iterate_errors(&h);
     assert_eq!(k, run.iterations());
     assert!(w <= 1e-6 && v <= 1e-6, "{w}, {v}");
@@ -262,7 +262,7 @@ fn an_unreachable_ur5_target_fails_visibly_with_both_methods() {
         let run = h.state().numerical_run().unwrap();
         assert!(!run.converged, "{method}");
         assert!(run.iterations() <= MAX_ITERATIONS, "{method}: bounded");
-        click(&mut h, "Run to end");
+        click(&mut h, "To the end");
         h.get_by_label_contains(&format!(
             "No solution after {} iterations",
             run.iterations()
