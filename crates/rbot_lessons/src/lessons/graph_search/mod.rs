@@ -31,9 +31,10 @@
 //! - `model.rs`: the grid generators, the policies, heuristics and moves, the recorded search
 //!   ([`EventLog`]), a replay of its first events ([`Frame`]) and the cell colours.
 //! - `replay.rs`: the cache that brings the statuses and colours to the play head event by event.
-//! - `state.rs`: the URL state (`query_pairs` / `read_query`) and the grid's link form.
+//! - `state.rs`: the URL state (`query_pairs` / `read_query`), the grid's link form and the
+//!   policy reader shared with `discrete_planning`.
 //! - `panel.rs`: the side panel: pickers, playback, values, and the pseudo-code listing and queue
-//!   (the listing shared with `discrete_planning`).
+//!   (the listing and the queue table shared with `discrete_planning`).
 //! - `editor.rs`: the grid editor: its drag tools ([`Tool`]), generators and size presets.
 //! - `scene.rs`: the grid views (main and compared) and their overlay.
 //! - `exercise.rs`: the "next expansion" exercise ([`ExerciseInstance`]).
@@ -64,9 +65,10 @@ pub use model::{
     AlgKind, EventKind, EventLog, Frame, GenSpec, LoggedEvent, MAX_LOGGED_EVENTS, record, replay,
     total_events,
 };
-pub(crate) use panel::algorithm_listing_ui;
 pub use panel::{ALGORITHM_LINES, lines_of};
+pub(crate) use panel::{algorithm_listing_ui, queue_table_ui};
 pub use replay::DETAIL_WHILE_PLAYING;
+pub(crate) use state::parse_alg;
 pub use state::{decode_grid, encode_grid};
 
 use model::nearest_free;

@@ -1,6 +1,6 @@
 //! The side panel: the introduction and legend, the search pickers, the playback controls, the
 //! values and outcome of the search, and the generic search's pseudo-code and queue (the listing
-//! is shared with `discrete_planning`).
+//! and the queue table are shared with `discrete_planning`).
 
 use egui::{Color32, RichText, Ui};
 use rbot_core::planning::Heuristic;
@@ -43,9 +43,10 @@ pub fn lines_of(kind: Option<EventKind>) -> &'static [usize] {
     }
 }
 
-/// The generic search's pseudo-code ([`ALGORITHM_LINES`]) with the lines that `last` (the event
-/// just played) executed highlighted.
-pub(crate) fn algorithm_listing_ui(ui: &mut Ui, last: Option<EventKind>) {
+/// The heading `title` and the generic search's pseudo-code ([`ALGORITHM_LINES`]) with the lines
+/// that `last` (the event just played) executed highlighted.
+pub(crate) fn algorithm_listing_ui(ui: &mut Ui, title: &str, last: Option<EventKind>) {
+    ui.label(RichText::new(title).strong());
     let lines = lines_of(last);
     for (i, text) in ALGORITHM_LINES.iter().enumerate() {
         let mut t = RichText::new(*text).monospace();
@@ -53,6 +54,21 @@ pub(crate) fn algorithm_listing_ui(ui: &mut Ui, last: Option<EventKind>) {
             t = t.strong().background_color(ALIVE).color(Color32::BLACK);
         }
         ui.label(t);
+    }
+}
+
+/// The queue Q in the order it is served, one row of `columns` per state (table `id`), or "Q is
+/// empty.".
+pub(crate) fn queue_table_ui<const N: usize>(
+    ui: &mut Ui,
+    id: &str,
+    columns: &[&str; N],
+    rows: Vec<[String; N]>,
+) {
+    if rows.is_empty() {
+        ui.label("Q is empty.");
+    } else {
+        table_ui(ui, id, columns, rows);
     }
 }
 
@@ -272,8 +288,7 @@ impl super::GraphSearch {
         } else {
             "Forward search".to_owned()
         };
-        ui.label(RichText::new(title).strong());
-        algorithm_listing_ui(ui, self.cache.view.last);
+        algorithm_listing_ui(ui, &title, self.cache.view.last);
     }
 
     pub(super) fn queue_ui(&mut self, ui: &mut Ui) {
@@ -289,21 +304,22 @@ impl super::GraphSearch {
             ui.label("Pause to list the queue with g, h and f.");
             return;
         };
-        if frame.queue_top.is_empty() {
-            ui.label("Q is empty.");
-        } else {
-            let rows = frame.queue_top.iter().map(|&(x, g, h, f)| {
+        let rows = frame
+            .queue_top
+            .iter()
+            .map(|&(x, g, h, f)| {
                 [
                     cell(x),
                     format_number(g, 2),
                     format_number(h, 2),
                     format_number(f, 2),
                 ]
-            });
-            table_ui(ui, "gs_queue", &["cell", "g", "h", "f"], rows);
-            if frame.queue_len > QUEUE_SHOWN {
-                ui.label(format!("… and {} more", frame.queue_len - QUEUE_SHOWN));
-            }
+            })
+            .collect();
+        queue_table_ui(ui, "gs_queue", &["cell", "g", "h", "f"], rows);
+        // More than QUEUE_SHOWN alive states: the table above is not empty.
+        if frame.queue_len > QUEUE_SHOWN {
+            ui.label(format!("… and {} more", frame.queue_len - QUEUE_SHOWN));
         }
     }
 }
