@@ -8,12 +8,11 @@
 
 use crate::common;
 
-use common::{answer, click, from_url, harness, harness_with, shown};
+use common::{answer, click, from_url, harness, harness_with, shown, typed_numbers};
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable as _;
 use rbot_core::screw::{Pitch, Twist};
 use rbot_lessons::Lesson as _;
-use rbot_lessons::Query;
 use rbot_lessons::lessons::screws_and_twists::{Instance, ScrewsAndTwists};
 use rbot_test_support::{NARROW, WIDE};
 
@@ -121,20 +120,19 @@ fn exercise_one_accepts_the_unit_screw_and_hints_on_the_flipped_one() {
     let lesson = from_url::<ScrewsAndTwists>("seed=7");
     let inst = Instance::from_seed(7);
     let s = inst.screw().unwrap();
-    let text = |v: &[f64]| {
-        v.iter()
-            .map(|x| format!("{x:.3}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
     let mut h = harness_with(lesson.clone(), WIDE);
     h.run();
     let flipped: Vec<f64> = s.0.iter().map(|x| -x).collect();
-    answer(&mut h, "S = [ω; v]", &text(&flipped), "Check 1");
+    answer(&mut h, "S = [ω; v]", &typed_numbers(&flipped), "Check 1");
     h.get_by_label_contains("Not yet.");
     let mut h = harness_with(lesson, WIDE);
     h.run();
-    answer(&mut h, "S = [ω; v]", &text(s.0.as_slice()), "Check 1");
+    answer(
+        &mut h,
+        "S = [ω; v]",
+        &typed_numbers(s.0.as_slice()),
+        "Check 1",
+    );
     h.get_by_label_contains("✔ Correct.");
 }
 
@@ -180,7 +178,7 @@ fn new_exercise_draws_another_seed() {
 
 #[test]
 fn bad_url_parameters_are_reported() {
-    for (url, name) in [
+    common::assert_each_bad_param_is_reported::<ScrewsAndTwists>(&[
         ("q=1,2", "q"),
         ("q=9,0,0", "q"),
         ("s=a,b,c", "s"),
@@ -195,18 +193,7 @@ fn bad_url_parameters_are_reported() {
         ("seed=1.5", "seed"),
         ("seed=-1", "seed"),
         ("cam=1,2", "cam"),
-    ] {
-        let mut lesson = ScrewsAndTwists::default();
-        let (q, _) = Query::parse(url);
-        let issues = lesson.apply_query(&q);
-        assert_eq!(issues.len(), 1, "{url}: {issues:?}");
-        assert_eq!(issues[0].name, name, "{url}");
-        assert_eq!(
-            lesson.to_query(),
-            ScrewsAndTwists::default().to_query(),
-            "{url}: defaults kept"
-        );
-    }
+    ]);
 }
 
 /// A pure translation along a slanted direction, half-way through, with a wrench: the helix is a

@@ -3,9 +3,7 @@
 
 use crate::common;
 
-use std::fmt::Write as _;
-
-use common::vec3_param;
+use common::{camera_param, vec3_param};
 use proptest::prelude::*;
 use rbot_lessons::lessons::screws_and_twists::{
     DIRECTION_LIMIT, DISTANCE_RANGE, PITCH_RANGE, POINT_LIMIT, ScrewsAndTwists, THETA_RANGE_DEG,
@@ -32,22 +30,14 @@ fn state_query() -> impl Strategy<Value = String> {
             range(&TIME_RANGE),
         ),
         0u64..=1_000_000_000,
-        proptest::option::of((
-            -170f64..170.0,
-            -80f64..80.0,
-            0.5f64..50.0,
-            prop::array::uniform3(-50f64..50.0),
-        )),
+        camera_param(),
     )
         .prop_map(|((q, s, m, f), (h, inf, theta, d, t), seed, cam)| {
-            let mut out = format!(
+            let out = format!(
                 "q={q}&s={s}&h={h}&inf={}&theta={theta}&d={d}&t={t}&m={m}&f={f}&seed={seed}",
                 u8::from(inf)
             );
-            if let Some((az, el, dist, [x, y, z])) = cam {
-                write!(out, "&cam={az},{el},{dist},{x},{y},{z}").expect("writing to a String");
-            }
-            out
+            out + &cam
         })
 }
 

@@ -101,3 +101,44 @@ pub fn assert_round_trip<L: Lesson + Default>(query: &str) -> Result<(), TestCas
 pub fn vec3_param(limit: f64) -> impl Strategy<Value = String> {
     prop::array::uniform3(-limit..=limit).prop_map(|v| format!("{},{},{}", v[0], v[1], v[2]))
 }
+
+/// An optional camera to append to a URL: empty, or `&cam=azimuth,elevation,distance,x,y,z`
+/// (degrees, metres) within the bounds a link accepts.
+pub fn camera_param() -> impl Strategy<Value = String> {
+    proptest::option::of((
+        -170f64..170.0,
+        -80f64..80.0,
+        0.5f64..50.0,
+        prop::array::uniform3(-50f64..50.0),
+    ))
+    .prop_map(|cam| {
+        cam.map_or_else(String::new, |(az, el, dist, [x, y, z])| {
+            format!("&cam={az},{el},{dist},{x},{y},{z}")
+        })
+    })
+}
+
+/// Numbers as a student types them into an exercise box: three decimals, separated by commas.
+pub fn typed_numbers(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x:.3}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Each `(url, name)` of `cases` gives exactly one issue, about the parameter `name`, and leaves
+/// the lesson as its default writes it.
+pub fn assert_each_bad_param_is_reported<L: Lesson + Default>(cases: &[(&str, &str)]) {
+    for &(url, name) in cases {
+        let mut lesson = L::default();
+        let (q, _) = Query::parse(url);
+        let issues = lesson.apply_query(&q);
+        assert_eq!(issues.len(), 1, "{url}: {issues:?}");
+        assert_eq!(issues[0].name, name, "{url}");
+        assert_eq!(
+            lesson.to_query(),
+            L::default().to_query(),
+            "{url}: defaults kept"
+        );
+    }
+}
