@@ -9,11 +9,10 @@
 
 use crate::common;
 
-use common::{answer, click, from_url, harness_with, shown};
+use common::{answer, click, from_url, harness_with, shown, typed_numbers};
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable as _;
 use rbot_lessons::Lesson as _;
-use rbot_lessons::Query;
 use rbot_lessons::lessons::rigid_body_velocity::{Instance, RigidBodyVelocity, TwistFrame};
 use rbot_test_support::{NARROW, WIDE, drag};
 
@@ -146,21 +145,25 @@ fn dragging_the_point_moves_it_on_the_body() {
 #[test]
 fn exercise_one_accepts_v_s_and_hints_on_v_b() {
     let inst = Instance::from_seed(5);
-    let text = |v: &[f64]| {
-        v.iter()
-            .map(|x| format!("{x:.3}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
     let mut h = harness_with(from_url::<RigidBodyVelocity>("seed=5"), WIDE);
     h.run();
-    answer(&mut h, "V_s", &text(inst.body.as_slice()), "Check 1");
+    answer(
+        &mut h,
+        "V_s",
+        &typed_numbers(inst.body.as_slice()),
+        "Check 1",
+    );
     if inst.spatial() != inst.body {
         h.get_by_label_contains("Not yet.");
     }
     let mut h = harness_with(from_url::<RigidBodyVelocity>("seed=5"), WIDE);
     h.run();
-    answer(&mut h, "V_s", &text(inst.spatial().as_slice()), "Check 1");
+    answer(
+        &mut h,
+        "V_s",
+        &typed_numbers(inst.spatial().as_slice()),
+        "Check 1",
+    );
     h.get_by_label_contains("✔ Correct.");
 }
 
@@ -206,7 +209,7 @@ fn the_errata_panel_confirms_the_corrections() {
 
 #[test]
 fn bad_url_parameters_are_reported() {
-    for (url, name) in [
+    common::assert_each_bad_param_is_reported::<RigidBodyVelocity>(&[
         ("frame=world", "frame"),
         ("w=1,2", "w"),
         ("v=0,0,5", "v"),
@@ -217,18 +220,7 @@ fn bad_url_parameters_are_reported() {
         ("pt=9,0,0", "pt"),
         ("seed=0.5", "seed"),
         ("cam=x", "cam"),
-    ] {
-        let mut lesson = RigidBodyVelocity::default();
-        let (q, _) = Query::parse(url);
-        let issues = lesson.apply_query(&q);
-        assert_eq!(issues.len(), 1, "{url}: {issues:?}");
-        assert_eq!(issues[0].name, name, "{url}");
-        assert_eq!(
-            lesson.to_query(),
-            RigidBodyVelocity::default().to_query(),
-            "{url}: defaults kept"
-        );
-    }
+    ]);
 }
 
 /// Homework 12 a quarter turn in, narrow layout.

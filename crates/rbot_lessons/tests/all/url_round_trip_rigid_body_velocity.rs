@@ -3,9 +3,7 @@
 
 use crate::common;
 
-use std::fmt::Write as _;
-
-use common::vec3_param;
+use common::{camera_param, vec3_param};
 use proptest::prelude::*;
 use rbot_lessons::lessons::rigid_body_velocity::{
     ANGLE_RANGE_DEG, AXIS_LIMIT, POSITION_LIMIT, RigidBodyVelocity, TIME_RANGE, TWIST_LIMIT,
@@ -26,22 +24,14 @@ fn state_query() -> impl Strategy<Value = String> {
             *TIME_RANGE.start()..=*TIME_RANGE.end(),
             0u64..=1_000_000_000,
         ),
-        proptest::option::of((
-            -170f64..170.0,
-            -80f64..80.0,
-            0.5f64..50.0,
-            prop::array::uniform3(-50f64..50.0),
-        )),
+        camera_param(),
     )
         .prop_map(|((w, v, axis, p0, pt), (space, angle, t, seed), cam)| {
-            let mut out = format!(
+            let out = format!(
                 "frame={}&w={w}&v={v}&axis={axis}&angle={angle}&p0={p0}&t={t}&pt={pt}&seed={seed}",
                 if space { "space" } else { "body" }
             );
-            if let Some((az, el, dist, [x, y, z])) = cam {
-                write!(out, "&cam={az},{el},{dist},{x},{y},{z}").expect("writing to a String");
-            }
-            out
+            out + &cam
         })
 }
 

@@ -23,6 +23,10 @@
 //! - `scene.rs` — the 3D view: the axis, the helix, the body and the wrench;
 //! - `exercise.rs` — the seeded exercises: the unit screw of an axis, the pitch of a twist;
 //! - `tests.rs` — the unit tests.
+//!
+//! `rigid_body_velocity` uses from here (`pub(crate)`) the exercises' heading row, the faint
+//! start-pose body, the narrow view size, the URL writer `ChangedParams` and the seed-and-camera
+//! reader.
 
 mod exercise;
 mod model;
@@ -34,7 +38,10 @@ mod state;
 mod tests;
 
 pub use exercise::{Instance, check_pitch_answer, check_screw_answer, parse_pitch};
-use scene::narrow_view_size;
+// What `rigid_body_velocity` shares.
+pub(crate) use exercise::exercises_heading_ui;
+pub(crate) use scene::{faint_body, narrow_view_size};
+pub(crate) use state::{ChangedParams, read_seed_and_camera};
 
 use std::ops::RangeInclusive;
 
