@@ -1,6 +1,6 @@
 //! Drawing the planar 2R arm's configuration space, shared by the `configuration_space` and
 //! `sampling_planners` lessons: where a configuration sits in the C-space picture, motions that
-//! wrap around at ±180°, and workspace obstacles.
+//! wrap around at ±180°, the picture's axes and home camera, and workspace obstacles.
 //!
 //! The picture is an `n × n` [`rbot_scene::cell_grid::CellGrid`] over `(θ1, θ2) ∈ (−π, π]²`:
 //! θ1 across (column 0 at −180°), θ2 up (row `n − 1` at the bottom, −180°). One cell spans
@@ -13,6 +13,60 @@ use rbot_core::angles::wrap_to_pi;
 use rbot_core::planning::cspace::Obstacle;
 use rbot_scene::glam::Vec2;
 use rbot_scene::{Painter2d, convert};
+
+/// The camera that frames the picture of `n × n` cells with room for the axis labels.
+pub fn home_camera(n: usize) -> rbot_scene::Camera2d {
+    #[expect(clippy::cast_precision_loss, reason = "n ≤ 256")]
+    let nf = n as f32;
+    rbot_scene::Camera2d::new(Vec2::new(0.45 * nf, -0.55 * nf), 0.6 * nf)
+}
+
+/// The picture's axes: a tick and its label every 90° along θ1 (bottom edge) and θ2 (left edge),
+/// −180° and 180° being the two edges, and the names "θ1 →" and "θ2 ↑".
+pub fn draw_axes(p: &Painter2d, n: usize, color: Color32) {
+    #[expect(clippy::cast_precision_loss, reason = "n ≤ 256")]
+    let nf = n as f32;
+    let bottom = -nf;
+    for (k, deg) in [-180, -90, 0, 90, 180].into_iter().enumerate() {
+        #[expect(clippy::cast_precision_loss, reason = "k ≤ 4")]
+        let frac = k as f32 / 4.0;
+        let (x, y) = (frac * nf, bottom + frac * nf);
+        p.segment(
+            Vec2::new(x, bottom),
+            Vec2::new(x, bottom - 0.02 * nf),
+            Stroke::new(1.0, color),
+        );
+        p.label(
+            Vec2::new(x, bottom),
+            egui::Vec2::new(0.0, 14.0),
+            &format!("{deg}°"),
+            color,
+        );
+        p.segment(
+            Vec2::new(0.0, y),
+            Vec2::new(-0.02 * nf, y),
+            Stroke::new(1.0, color),
+        );
+        p.label(
+            Vec2::new(0.0, y),
+            egui::Vec2::new(-24.0, 0.0),
+            &format!("{deg}°"),
+            color,
+        );
+    }
+    p.label(
+        Vec2::new(nf / 2.0, -nf),
+        egui::Vec2::new(0.0, 30.0),
+        "θ1 →",
+        color,
+    );
+    p.label(
+        Vec2::new(0.0, -0.375 * nf),
+        egui::Vec2::new(-26.0, 0.0),
+        "θ2 ↑",
+        color,
+    );
+}
 
 /// The world point of configuration `(θ1, θ2)` (radians, any branch) in the picture of `n × n`
 /// cells: `x = (θ1 + π) / (2π/n)`, `y = (θ2 + π) / (2π/n) − n` with both angles wrapped to

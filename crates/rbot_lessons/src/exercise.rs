@@ -113,6 +113,24 @@ impl ExerciseSeed {
         }
         pressed
     }
+
+    /// The heading row of a lesson's exercises: `title` in bold, the `button` ("New exercise") with
+    /// `hover` as its tooltip, and the seed (`seed 42`) that a link reproduces ([`Self::heading_row`]
+    /// in a horizontal row). Returns `true` when the button was pressed: the seed has advanced and
+    /// the lesson clears its answers.
+    pub fn heading_ui(&mut self, ui: &mut Ui, title: &str, button: &str, hover: &str) -> bool {
+        ui.horizontal(|ui| self.heading_row(ui, title, button, hover))
+            .inner
+    }
+
+    /// The widgets of [`Self::heading_ui`] added to the current layout, for a lesson that puts more
+    /// buttons on the same row.
+    pub fn heading_row(&mut self, ui: &mut Ui, title: &str, button: &str, hover: &str) -> bool {
+        ui.label(RichText::new(title).strong());
+        let pressed = self.new_exercise_button(ui, button, hover);
+        ui.label(RichText::new(format!("seed {}", self.value)).weak());
+        pressed
+    }
 }
 
 /// Parses a typed number, accepting a trailing degree sign and a comma as decimal separator.

@@ -53,6 +53,8 @@ pub struct PlaybackUi {
     pub step_back: bool,
     /// The speed slider: its range (logarithmic, whole numbers) and its unit (e.g. "events/s").
     pub speed: Option<(RangeInclusive<f64>, &'static str)>,
+    /// The timeline's tooltip (empty for none).
+    pub timeline_hover: &'static str,
 }
 
 impl PlaybackUi {
@@ -64,7 +66,15 @@ impl PlaybackUi {
             play: true,
             step_back: true,
             speed: None,
+            timeline_hover: "",
         }
+    }
+
+    /// With `text` as the timeline's tooltip.
+    #[must_use]
+    pub fn timeline_hover(mut self, text: &'static str) -> Self {
+        self.timeline_hover = text;
+        self
     }
 
     /// With the rewind button named `text` (`None`: no rewind button).
@@ -122,6 +132,12 @@ impl Playback {
     /// Whether it is playing.
     pub fn is_playing(&self) -> bool {
         self.playing
+    }
+
+    /// While playing, how much of the next frame has played, in `[0, 1)` (a lesson that animates
+    /// within a frame, e.g. a rotation turning step by step, draws that fraction); 0 when paused.
+    pub fn phase(&self) -> f64 {
+        if self.playing { self.carry } else { 0.0 }
     }
 
     /// Whether the timeline slider is being dragged (a lesson may show less detail meanwhile).
@@ -262,9 +278,23 @@ impl Playback {
             );
             response.speed_changed = r.changed();
         }
-        ui.spacing_mut().slider_width = (ui.available_width() - 120.0).max(80.0);
+        // Room for the number box and the frame's name to the right of the timeline.
+        let name_width = ui
+            .painter()
+            .layout_no_wrap(
+                options.frame.to_owned(),
+                egui::TextStyle::Body.resolve(ui.style()),
+                egui::Color32::WHITE,
+            )
+            .size()
+            .x;
+        ui.spacing_mut().slider_width =
+            (ui.available_width() - (85.0 + name_width).max(120.0)).max(80.0);
         let mut k = self.position.min(total);
-        let timeline = ui.add(egui::Slider::new(&mut k, 0..=total).text(options.frame));
+        let mut timeline = ui.add(egui::Slider::new(&mut k, 0..=total).text(options.frame));
+        if !options.timeline_hover.is_empty() {
+            timeline = timeline.on_hover_text(options.timeline_hover);
+        }
         if timeline.changed() {
             self.seek(k, total);
         }
@@ -398,9 +428,21 @@ impl Clock {
         play_hover: &str,
         slider: impl FnOnce(egui::Slider<'_>) -> egui::Slider<'_>,
     ) -> bool {
+        self.ui_named(ui, ["Play", "Pause"], play_hover, slider)
+    }
+
+    /// [`Clock::ui`] with other texts for the button (`[when paused, when playing]`), for a lesson
+    /// that has a second play head on screen ("Play motion" next to a replay's "Play").
+    pub fn ui_named(
+        &mut self,
+        ui: &mut Ui,
+        [play, pause]: [&str; 2],
+        play_hover: &str,
+        slider: impl FnOnce(egui::Slider<'_>) -> egui::Slider<'_>,
+    ) -> bool {
         let mut moved = false;
         ui.horizontal(|ui| {
-            let label = if self.playing { "Pause" } else { "Play" };
+            let label = if self.playing { pause } else { play };
             let mut button = ui.button(label);
             if !play_hover.is_empty() {
                 button = button.on_hover_text(play_hover);
@@ -468,6 +510,18 @@ mod tests {
             "a huge speed reaches the end"
         );
         assert_eq!(p.position, 100);
+    }
+
+    #[test]
+    fn phase_is_the_fraction_of_the_next_frame() {
+        let mut p = Playback::new(0, 2.0);
+        p.play(3);
+        p.advance(0.25, 3, usize::MAX);
+        assert_eq!((p.position, p.phase()), (0, 0.5));
+        p.advance(0.5, 3, usize::MAX);
+        assert_eq!((p.position, p.phase()), (1, 0.5));
+        p.pause();
+        assert_eq!(p.phase(), 0.0);
     }
 
     #[test]

@@ -76,6 +76,23 @@ pub fn display_unit(robot: &Robot, i: usize) -> &'static str {
     }
 }
 
+/// A pose that shows every joint bent a little — revolute joints ±30° alternating (+30° for joints
+/// 1, 3, 5, …), prismatic joints 0.1 m — each clamped to the joint's slider range: the home pose
+/// `θ = 0` of most arms is stretched out or folded and hides what the joints do.
+pub fn bent_pose(robot: &Robot) -> DVector<f64> {
+    DVector::from_iterator(
+        robot.dof(),
+        (0..robot.dof()).map(|i| {
+            let (lo, hi) = robot.slider_range(i);
+            let x = match robot.joints()[i].kind {
+                JointKind::Revolute => if i % 2 == 0 { 30_f64 } else { -30_f64 }.to_radians(),
+                JointKind::Prismatic => 0.1,
+            };
+            x.clamp(lo, hi)
+        }),
+    )
+}
+
 /// The joint values as `q=`: degrees (revolute) or metres (prismatic), base first.
 pub fn joints_to_param(robot: &Robot, theta: &DVector<f64>) -> String {
     format_list(
@@ -278,6 +295,26 @@ pub fn home_camera(robot: &Robot) -> OrbitCamera {
         35_f32.to_radians(),
         22_f32.to_radians(),
     )
+}
+
+/// The start of a robot lesson's 3D scene: the ground, the base frame `{s}` and the robot drawn at
+/// `state` with `style` ([`ground_and_base_frame`], [`draw_robot`]).
+pub fn robot_scene(ui: &Ui, robot: &Robot, state: &ChainState, style: &RobotStyle) -> Scene3d {
+    let palette = rbot_scene::palette::Palette::for_ui(ui);
+    let mut scene = Scene3d::new();
+    ground_and_base_frame(&mut scene, &palette, robot);
+    draw_robot(&mut scene, robot, state, style);
+    scene
+}
+
+/// What a robot lesson shows instead of its 3D view when the joint values cannot be drawn (a
+/// joint vector of the wrong length or with non-finite entries).
+pub fn invalid_pose_notice(ui: &mut Ui) {
+    crate::widgets::notice_ui(
+        ui,
+        crate::widgets::Notice::Error,
+        "The joint values are not valid for this robot.",
+    );
 }
 
 /// The ground grid around the robot (0.1 m squares for arms under 2 m) and the base frame `{s}`, a

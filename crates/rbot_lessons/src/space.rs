@@ -6,7 +6,7 @@ use egui::Ui;
 use nalgebra::{Matrix3, Matrix4, SMatrix, Vector3};
 use rbot_scene::convert;
 use rbot_scene::glam::{Affine3A, Mat3, Vec3};
-use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle};
+use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle, View3dResponse, Viewport3d};
 
 use crate::format;
 use crate::url_state::{ParamIssue, format_list, parse_list};
@@ -112,6 +112,26 @@ pub fn push_camera(out: &mut Vec<(String, String)>, camera: &OrbitCamera, home: 
     if now != camera_to_param(home) {
         out.push((CAMERA_KEY.to_owned(), now));
     }
+}
+
+/// Shows `scene` in a 3D viewport whose camera is kept in `camera` only while it differs from `home`:
+/// `None` until the student orbits, pans or zooms (so the URL gets `cam=` only then, through
+/// [`push_camera`]), and `None` again after a reset to home. `configure` sets the viewport's size,
+/// label and so on (`|v| v.size(size).label("…")`).
+pub fn show_view(
+    ui: &mut Ui,
+    id_salt: &str,
+    camera: &mut Option<OrbitCamera>,
+    home: OrbitCamera,
+    scene: &Scene3d,
+    configure: impl FnOnce(Viewport3d<'_>) -> Viewport3d<'_>,
+) -> View3dResponse {
+    let mut shown = camera.unwrap_or(home);
+    let view = configure(Viewport3d::new(id_salt, &mut shown, home)).show(ui, scene);
+    if view.camera_changed {
+        *camera = (shown != home).then_some(shown);
+    }
+    view
 }
 
 /// The ground grid and the world (space) frame `{s}` at the origin.

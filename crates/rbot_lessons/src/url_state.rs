@@ -449,6 +449,89 @@ pub fn angles_to_param(rad: &[f64], decimals: usize) -> String {
     format_list(rad.iter().map(|a| a.to_degrees()), decimals)
 }
 
+/// A state's URL parameters, each written only when it differs from what the default state
+/// writes (links leave defaults out), ending with `seed=` and `cam=`.
+///
+/// ```
+/// use rbot_lessons::url_state::ChangedParams;
+/// let mut out = ChangedParams::default();
+/// out.number("h", 0.25, 0.0);
+/// out.vec3("q", &[0.0, 0.0, 0.0], &[0.0, 0.0, 0.0]);
+/// assert_eq!(out.into_pairs(), vec![("h".to_owned(), "0.25".to_owned())]);
+/// ```
+#[derive(Debug, Default)]
+pub struct ChangedParams(Vec<(String, String)>);
+
+impl ChangedParams {
+    /// Appends `key=now` unless `now` is `default`.
+    pub fn text(&mut self, key: &str, now: String, default: impl AsRef<str>) {
+        if now != default.as_ref() {
+            self.0.push((key.to_owned(), now));
+        }
+    }
+
+    /// Appends `key=value` whatever it is.
+    pub fn set(&mut self, key: &str, value: String) {
+        self.0.push((key.to_owned(), value));
+    }
+
+    /// Appends `seed=` unless it is the default ([`ExerciseSeed::push_param`](crate::exercise::ExerciseSeed::push_param)).
+    pub fn seed(&mut self, seed: crate::exercise::ExerciseSeed) {
+        seed.push_param(&mut self.0);
+    }
+
+    /// Appends `cam=` if `camera` differs from `home` ([`crate::space::push_camera`]).
+    pub fn camera(
+        &mut self,
+        camera: &rbot_scene::view3d::OrbitCamera,
+        home: &rbot_scene::view3d::OrbitCamera,
+    ) {
+        crate::space::push_camera(&mut self.0, camera, home);
+    }
+
+    /// A number, with at most four decimals.
+    pub fn number(&mut self, key: &str, now: f64, default: f64) {
+        self.text(key, format_number(now, 4), format_number(default, 4));
+    }
+
+    /// Three coordinates, `x,y,z` with at most four decimals.
+    pub fn vec3(&mut self, key: &str, now: &[f64; 3], default: &[f64; 3]) {
+        let list = |v: &[f64; 3]| format_list(v.iter().copied(), 4);
+        self.text(key, list(now), list(default));
+    }
+
+    /// The pairs written so far.
+    pub fn into_pairs(self) -> Vec<(String, String)> {
+        self.0
+    }
+
+    /// The pairs, after `seed=` unless it is the default and `cam=` only when the camera has moved
+    /// from `home`.
+    pub fn finish(
+        mut self,
+        seed: crate::exercise::ExerciseSeed,
+        camera: &rbot_scene::view3d::OrbitCamera,
+        home: &rbot_scene::view3d::OrbitCamera,
+    ) -> Vec<(String, String)> {
+        self.seed(seed);
+        self.camera(camera, home);
+        self.0
+    }
+}
+
+/// Reads `seed=` and `cam=` into `seed` and `camera`; a bad value is an issue and ignored.
+pub fn read_seed_and_camera(
+    query: &Query,
+    seed: &mut crate::exercise::ExerciseSeed,
+    camera: &mut rbot_scene::view3d::OrbitCamera,
+    issues: &mut Vec<ParamIssue>,
+) {
+    seed.read_param(query, issues);
+    if let Some(c) = crate::space::read_camera(query, issues) {
+        *camera = c;
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::float_cmp, reason = "tests compare exact values on purpose")]
 mod tests {

@@ -15,7 +15,7 @@ use rbot_scene::{Camera2d, Painter2d, View2d, convert};
 
 use super::model::{deg_wrapped, rad};
 use super::{ConfigurationSpace, MAX_OBSTACLES};
-use crate::cspace_view::{c_world, clip_to_picture, draw_obstacle};
+use crate::cspace_view::{self, c_world, clip_to_picture, draw_obstacle};
 use crate::widgets::{Notice, notice_ui};
 
 /// What a click in the C-space sets.
@@ -48,9 +48,7 @@ impl ConfigurationSpace {
     }
 
     fn c_home(&self) -> Camera2d {
-        #[expect(clippy::cast_precision_loss, reason = "N ≤ 256")]
-        let n = self.resolution as f32;
-        Camera2d::new(Vec2::new(0.45 * n, -0.55 * n), 0.6 * n)
+        cspace_view::home_camera(self.resolution)
     }
 
     pub(super) fn views_ui(&mut self, ui: &mut Ui, side_by_side: bool) {
@@ -188,49 +186,7 @@ impl ConfigurationSpace {
             built.version,
             |p| {
                 let to_w = |a: f64, b: f64| c_world(n, a, b);
-                #[expect(clippy::cast_precision_loss, reason = "N ≤ 256")]
-                let nf = n as f32;
-                let bottom = -nf;
-                // Axes: ticks every 90° (−180° and 180° are the two edges).
-                for (k, deg) in [-180, -90, 0, 90, 180].into_iter().enumerate() {
-                    #[expect(clippy::cast_precision_loss, reason = "k ≤ 4")]
-                    let frac = k as f32 / 4.0;
-                    let (x, y) = (frac * nf, bottom + frac * nf);
-                    p.segment(
-                        Vec2::new(x, bottom),
-                        Vec2::new(x, bottom - 0.02 * nf),
-                        Stroke::new(1.0, palette.text),
-                    );
-                    p.label(
-                        Vec2::new(x, bottom),
-                        EVec2::new(0.0, 14.0),
-                        &format!("{deg}°"),
-                        palette.text,
-                    );
-                    p.segment(
-                        Vec2::new(0.0, y),
-                        Vec2::new(-0.02 * nf, y),
-                        Stroke::new(1.0, palette.text),
-                    );
-                    p.label(
-                        Vec2::new(0.0, y),
-                        EVec2::new(-24.0, 0.0),
-                        &format!("{deg}°"),
-                        palette.text,
-                    );
-                }
-                p.label(
-                    Vec2::new(nf / 2.0, -nf),
-                    EVec2::new(0.0, 30.0),
-                    "θ1 →",
-                    palette.text,
-                );
-                p.label(
-                    Vec2::new(0.0, -0.375 * nf),
-                    EVec2::new(-26.0, 0.0),
-                    "θ2 ↑",
-                    palette.text,
-                );
+                cspace_view::draw_axes(p, n, palette.text);
                 if let Some(path) = path {
                     let stroke = Stroke::new(2.5, Color32::WHITE);
                     for piece in split_at_wrap(&path.angles, n) {

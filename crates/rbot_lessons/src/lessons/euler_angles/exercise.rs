@@ -2,7 +2,7 @@
 //! (exactly singular about one time in four), the student's three angles checked by rebuilding
 //! the matrix, with hints for the usual mistakes.
 
-use egui::{RichText, Ui};
+use egui::Ui;
 use nalgebra::Matrix3;
 use rbot_core::rotation::{EulerOrder, euler_to_matrix, matrix_to_euler};
 
@@ -72,17 +72,15 @@ impl EulerAngles {
     /// The exercise: the seed with "New exercise", the matrix, three answer boxes and the check.
     pub(super) fn exercise_ui(&mut self, ui: &mut Ui) {
         let task = self.task();
-        ui.horizontal(|ui| {
-            ui.label(RichText::new("Exercise").strong());
-            ui.label(RichText::new(format!("(instance {})", self.seed.get())).weak());
-            if self
-                .seed
-                .new_exercise_button(ui, "New exercise", "Draw another random rotation")
-            {
-                self.answer = Default::default();
-                self.exercise = ExerciseState::default();
-            }
-        });
+        if self.seed.heading_ui(
+            ui,
+            "Exercise",
+            "New exercise",
+            "Draw another random rotation",
+        ) {
+            self.answer = Default::default();
+            self.exercise = ExerciseState::default();
+        }
         ui.group(|ui| {
             ui.set_width(ui.available_width());
             let [i, j, k] = task.order.axes();

@@ -7,9 +7,7 @@ use rbot_core::rotation::{Axis, EulerOrder, elementary, matrix_to_euler};
 use rbot_core::so3;
 use rbot_scene::glam;
 use rbot_scene::palette::Palette;
-use rbot_scene::view3d::{
-    AXIS_COLORS, OrbitCamera, PickId, PickShape, Scene3d, TriadStyle, Viewport3d,
-};
+use rbot_scene::view3d::{AXIS_COLORS, OrbitCamera, PickId, PickShape, Scene3d, TriadStyle};
 
 use super::EulerAngles;
 use crate::space;
@@ -35,7 +33,6 @@ impl EulerAngles {
     pub(super) fn scene_ui(&mut self, ui: &mut Ui, size: EVec2) {
         let palette = Palette::for_ui(ui);
         let home = Self::home_camera();
-        let mut camera = self.camera.unwrap_or(home);
         let mut scene = Scene3d::new();
         space::ground_and_world_frame(&mut scene, &palette, 1.6);
         let r = self.matrix();
@@ -61,11 +58,12 @@ impl EulerAngles {
                 ..TriadStyle::default()
             },
         );
-        let view = Viewport3d::new("ea_view", &mut camera, home)
-            .size(size)
-            .label("Body and gimbal (drag the body to turn it)")
-            .show(ui, &scene);
+        let view = space::show_view(ui, "ea_view", &mut self.camera, home, &scene, |v| {
+            v.size(size)
+                .label("Body and gimbal (drag the body to turn it)")
+        });
         if let Some(drag) = view.drag.filter(|d| d.id == BODY) {
+            let camera = self.camera.unwrap_or(home);
             let q = camera.drag_rotation(drag.pointer_delta);
             let (axis, angle) = q.to_axis_angle();
             let w = Vector3::new(f64::from(axis.x), f64::from(axis.y), f64::from(axis.z))
@@ -74,9 +72,6 @@ impl EulerAngles {
                 let turned = so3::exp(&w) * r;
                 self.set_rotation(&turned);
             }
-        }
-        if view.camera_changed {
-            self.camera = if camera == home { None } else { Some(camera) };
         }
     }
 }

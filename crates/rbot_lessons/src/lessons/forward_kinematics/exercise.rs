@@ -2,7 +2,7 @@
 //! pose `M`; the student types its space screw axis `S` or body screw axis `B`, checked with hints
 //! for the usual slips.
 
-use egui::{RichText, Ui};
+use egui::Ui;
 use nalgebra::{Matrix4, Vector3, Vector6};
 use rbot_core::robot::JointKind;
 use rbot_core::se3;
@@ -135,16 +135,14 @@ impl ScrewExercise {
 
 impl ForwardKinematics {
     pub(super) fn exercise_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal(|ui| {
-            ui.label(RichText::new("Exercise").strong());
-            if self.seed.new_exercise_button(
-                ui,
-                "New exercise",
-                "Draw another random joint (the seed is in the link)",
-            ) {
-                self.exercise = ExerciseState::default();
-            }
-        });
+        if self.seed.heading_ui(
+            ui,
+            "Exercise",
+            "New exercise",
+            "Draw another random joint (the seed is in the link)",
+        ) {
+            self.exercise = ExerciseState::default();
+        }
         let inst = ScrewExercise::new(self.seed.get());
         list_exercise_ui(
             ui,

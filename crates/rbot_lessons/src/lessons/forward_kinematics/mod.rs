@@ -40,7 +40,6 @@ mod state;
 
 pub use exercise::ScrewExercise;
 pub use model::Form;
-use model::default_pose;
 
 /// The lesson id (URL slug, snapshot name).
 pub const ID: &str = "forward_kinematics";
@@ -82,7 +81,7 @@ impl Default for ForwardKinematics {
     fn default() -> Self {
         let preset = Preset::Ur5;
         let robot = preset.robot();
-        let theta = default_pose(&robot);
+        let theta = robot_view::bent_pose(&robot);
         Self {
             source: RobotSource::Preset(preset),
             robot,

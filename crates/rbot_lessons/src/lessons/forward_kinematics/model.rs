@@ -4,8 +4,8 @@
 
 use nalgebra::{DVector, Matrix4};
 use rbot_core::kinematics::{self, ChainState};
+use rbot_core::robot::Robot;
 use rbot_core::robot::presets::Preset;
-use rbot_core::robot::{JointKind, Robot};
 use rbot_core::urdf;
 
 use super::{ForwardKinematics, HW8_ANGLES_DEG, MAX_URDF_BYTES};
@@ -28,22 +28,6 @@ impl Form {
             Self::Body => "body",
         }
     }
-}
-
-/// A pose that shows every joint bent a little (30° or 0.1 m each, within the limits): the home pose
-/// `θ = 0` of most arms hides what the joints do.
-pub(super) fn default_pose(robot: &Robot) -> DVector<f64> {
-    DVector::from_iterator(
-        robot.dof(),
-        (0..robot.dof()).map(|i| {
-            let (lo, hi) = robot.slider_range(i);
-            let x = match robot.joints()[i].kind {
-                JointKind::Revolute => if i % 2 == 0 { 30_f64 } else { -30_f64 }.to_radians(),
-                JointKind::Prismatic => 0.1,
-            };
-            x.clamp(lo, hi)
-        }),
-    )
 }
 
 pub(super) fn degrees_to_theta(robot: &Robot, deg: &[f64]) -> DVector<f64> {
@@ -89,7 +73,7 @@ impl ForwardKinematics {
     pub(super) fn set_preset(&mut self, preset: Preset) {
         self.source = RobotSource::Preset(preset);
         self.robot = preset.robot();
-        self.theta = default_pose(&self.robot);
+        self.theta = robot_view::bent_pose(&self.robot);
         self.step = None;
         self.camera = None;
         self.show_hw8 = false;

@@ -6,12 +6,11 @@ use nalgebra::Vector3;
 use rbot_core::kinematics;
 use rbot_core::se3;
 use rbot_scene::palette::Palette;
-use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle, Viewport3d};
+use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle};
 
 use super::{ForwardKinematics, HW8_POINT};
 use crate::robot_view::{self, RobotStyle};
 use crate::space::{self, vector_text};
-use crate::widgets::{Notice, notice_ui};
 
 impl ForwardKinematics {
     pub(super) fn home_camera(&self) -> OrbitCamera {
@@ -24,11 +23,7 @@ impl ForwardKinematics {
         let reach = rbot_scene::convert::f(robot_view::reach(&self.robot));
         robot_view::ground_and_base_frame(&mut scene, &palette, &self.robot);
         let Some(state) = self.state() else {
-            notice_ui(
-                ui,
-                Notice::Error,
-                "The joint values are not valid for this robot.",
-            );
+            robot_view::invalid_pose_notice(ui);
             return;
         };
         if self.show_home
@@ -92,20 +87,15 @@ impl ForwardKinematics {
             );
         }
         let home = self.home_camera();
-        let mut camera = self.camera.unwrap_or(home);
         let p = se3::parts(&state.tool).1;
-        let view = Viewport3d::new("fk_view", &mut camera, home)
-            .size(size)
-            .label(format!(
+        space::show_view(ui, "fk_view", &mut self.camera, home, &scene, |v| {
+            v.size(size).label(format!(
                 "3D view: {} with {} joints; the tool at {}",
                 self.robot.name(),
                 self.robot.dof(),
                 vector_text(p.as_slice())
             ))
-            .show(ui, &scene);
-        if view.camera_changed {
-            self.camera = if camera == home { None } else { Some(camera) };
-        }
+        });
         ui.horizontal(|ui| {
             ui.checkbox(&mut self.show_home, "ghost arm at home (θ = 0) and M");
         });

@@ -2,7 +2,7 @@
 //! are applied, the ghost arm and the homework-8 point, the seed and the camera.
 
 use super::ForwardKinematics;
-use super::model::{Form, default_pose};
+use super::model::Form;
 use crate::Lesson;
 use crate::robot_view;
 use crate::space;
@@ -21,7 +21,7 @@ impl ForwardKinematics {
             ));
         }
         let q = robot_view::joints_to_param(&self.robot, &self.theta);
-        if q != robot_view::joints_to_param(&self.robot, &default_pose(&self.robot)) {
+        if q != robot_view::joints_to_param(&self.robot, &robot_view::bent_pose(&self.robot)) {
             out.push((robot_view::JOINTS_KEY.to_owned(), q));
         }
         if self.form != d.form {

@@ -102,16 +102,14 @@ pub fn parse_point_answer(input: &str) -> Option<Vector3<f64>> {
 
 impl super::HomogeneousTransforms {
     pub(super) fn exercise_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal(|ui| {
-            ui.label(RichText::new("Exercise").strong());
-            if self.seed.new_exercise_button(
-                ui,
-                "New exercise",
-                "Draw another random instance (the seed is in the link)",
-            ) {
-                self.exercise = ExerciseState::default();
-            }
-        });
+        if self.seed.heading_ui(
+            ui,
+            "Exercise",
+            "New exercise",
+            "Draw another random instance (the seed is in the link)",
+        ) {
+            self.exercise = ExerciseState::default();
+        }
         let inst = self.exercise();
         let state = &mut self.exercise;
         ui.group(|ui| {

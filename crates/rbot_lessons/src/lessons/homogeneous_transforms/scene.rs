@@ -7,7 +7,7 @@ use nalgebra::{Matrix4, Vector3};
 use rbot_core::se3;
 use rbot_scene::glam::Vec3;
 use rbot_scene::palette::Palette;
-use rbot_scene::view3d::{AXIS_COLORS, OrbitCamera, Scene3d, TriadStyle, Viewport3d};
+use rbot_scene::view3d::{AXIS_COLORS, OrbitCamera, Scene3d, TriadStyle};
 
 use super::model::{chain_poses, frame_name, reversed_product};
 use crate::space::{self, vector_text};
@@ -135,17 +135,12 @@ impl super::HomogeneousTransforms {
             );
         }
         let home = self.home_camera();
-        let mut camera = self.camera.unwrap_or(home);
-        let view = Viewport3d::new("ht_view", &mut camera, home)
-            .size(size)
-            .label(format!(
+        space::show_view(ui, "ht_view", &mut self.camera, home, &scene, |v| {
+            v.size(size).label(format!(
                 "3D view: {} frames, the point at {} in {{s}}",
                 poses.len(),
                 vector_text(world.as_slice())
             ))
-            .show(ui, &scene);
-        if view.camera_changed {
-            self.camera = if camera == home { None } else { Some(camera) };
-        }
+        });
     }
 }

@@ -7,7 +7,7 @@ use rbot_core::ik::{self, ElbowIk};
 use rbot_core::kinematics;
 use rbot_scene::convert;
 use rbot_scene::palette::Palette;
-use rbot_scene::view3d::{Scene3d, Viewport3d};
+use rbot_scene::view3d::Scene3d;
 
 use super::model::joint_text;
 use super::target::{drag_target, ghost_style, pose_sliders, solid_style, target_frame};
@@ -225,16 +225,18 @@ impl InverseKinematics {
         }
         target_frame(&mut scene, &self.pose, reach, &palette);
         let home = self.elbow_home_camera();
-        let mut camera = self.elbow_camera.unwrap_or(home);
-        let view = Viewport3d::new("ik_elbow_view", &mut camera, home)
-            .size(size)
-            .label(format!(
-                "3D view: the elbow manipulator, {count} solutions to the target frame d"
-            ))
-            .show(ui, &scene);
-        if view.camera_changed {
-            self.elbow_camera = if camera == home { None } else { Some(camera) };
-        }
+        let view = space::show_view(
+            ui,
+            "ik_elbow_view",
+            &mut self.elbow_camera,
+            home,
+            &scene,
+            |v| {
+                v.size(size).label(format!(
+                    "3D view: the elbow manipulator, {count} solutions to the target frame d"
+                ))
+            },
+        );
         drag_target(&mut self.pose, view.drag, &ELBOW_POSITION_RANGE);
         ui.label(
             RichText::new(

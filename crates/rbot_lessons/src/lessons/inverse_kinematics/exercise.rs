@@ -4,7 +4,7 @@
 
 use std::f64::consts::PI;
 
-use egui::{RichText, Ui};
+use egui::Ui;
 use rbot_core::angles::wrap_to_pi;
 use rbot_core::errata;
 use rbot_core::ik::{Planar2rIk, planar_2r};
@@ -303,16 +303,14 @@ impl CountExercise {
 
 impl InverseKinematics {
     pub(super) fn exercises_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal(|ui| {
-            ui.label(RichText::new("Exercises").strong());
-            if self.seed.new_exercise_button(
-                ui,
-                "New exercises",
-                "Draw other arms and targets (the seed is in the link)",
-            ) {
-                self.exercises = Default::default();
-            }
-        });
+        if self.seed.heading_ui(
+            ui,
+            "Exercises",
+            "New exercises",
+            "Draw other arms and targets (the seed is in the link)",
+        ) {
+            self.exercises = Default::default();
+        }
         let angles = AnglesExercise::new(self.seed.get());
         let count = CountExercise::new(self.seed.get());
         let [e1, e2] = &mut self.exercises;

@@ -18,6 +18,7 @@ use rbot_core::se3;
 
 use super::{GOAL_POSITION_RANGE, InverseKinematics, MAX_ITERATIONS, UR5_GOAL};
 use crate::format;
+use crate::robot_view;
 use crate::url_state::format_number;
 
 /// The part of the lesson shown.
@@ -183,20 +184,10 @@ pub(super) struct RunKey {
     lambda: u64,
 }
 
-/// The default start of the numerical solvers: every joint bent a little (±30° alternating, 0.1 m for
-/// prismatic joints), within the limits.
+/// The default start of the numerical solvers: [`robot_view::bent_pose`] (every joint bent a
+/// little, within the limits).
 pub fn default_start(robot: &Robot) -> DVector<f64> {
-    DVector::from_iterator(
-        robot.dof(),
-        (0..robot.dof()).map(|i| {
-            let (lo, hi) = robot.slider_range(i);
-            let x = match robot.joints()[i].kind {
-                JointKind::Revolute => if i % 2 == 0 { 30_f64 } else { -30_f64 }.to_radians(),
-                JointKind::Prismatic => 0.1,
-            };
-            x.clamp(lo, hi)
-        }),
-    )
+    robot_view::bent_pose(robot)
 }
 
 /// The default target of the numerical solvers: [`UR5_GOAL`] for the UR5, else the tool pose at a

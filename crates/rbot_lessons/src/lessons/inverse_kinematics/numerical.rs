@@ -13,7 +13,7 @@ use rbot_core::robot::presets::Preset;
 use rbot_core::se3;
 use rbot_scene::convert;
 use rbot_scene::palette::Palette;
-use rbot_scene::view3d::{Scene3d, Viewport3d};
+use rbot_scene::view3d::Scene3d;
 
 use super::model::{default_goal, default_start, joint_text, stop_text};
 use super::target::{drag_target, ghost_style, pose_sliders, solid_style, target_frame};
@@ -323,17 +323,19 @@ impl InverseKinematics {
         }
         target_frame(&mut scene, &self.goal, reach, &palette);
         let home = self.numerical_home_camera();
-        let mut camera = self.numerical_camera.unwrap_or(home);
-        let view = Viewport3d::new("ik_numerical_view", &mut camera, home)
-            .size(size)
-            .label(format!(
-                "3D view: {} at iterate {k}, and the target frame d",
-                robot.name()
-            ))
-            .show(ui, &scene);
-        if view.camera_changed {
-            self.numerical_camera = if camera == home { None } else { Some(camera) };
-        }
+        let view = space::show_view(
+            ui,
+            "ik_numerical_view",
+            &mut self.numerical_camera,
+            home,
+            &scene,
+            |v| {
+                v.size(size).label(format!(
+                    "3D view: {} at iterate {k}, and the target frame d",
+                    robot.name()
+                ))
+            },
+        );
         drag_target(&mut self.goal, view.drag, &GOAL_POSITION_RANGE);
         ui.label(
             RichText::new(

@@ -1,7 +1,7 @@
 //! The exercise of `manipulability_3d`: from a seeded regular UR5 pose, change one joint so that
 //! the Jacobian loses rank ([`SingularPoseExercise`]), with its check, hints and panel section.
 
-use egui::{RichText, Ui};
+use egui::Ui;
 use nalgebra::DVector;
 use rbot_core::manipulability::{JacobianFrame, spatial_report};
 use rbot_core::robot::presets::Preset;
@@ -159,9 +159,9 @@ impl Manipulability3d {
 
     pub(super) fn exercise_ui(&mut self, ui: &mut Ui) {
         ui.horizontal(|ui| {
-            ui.label(RichText::new("Exercise").strong());
-            if self.seed.new_exercise_button(
+            if self.seed.heading_row(
                 ui,
+                "Exercise",
                 "New exercise",
                 "Another start pose (the seed is in the link)",
             ) {

@@ -3,11 +3,11 @@
 
 use nalgebra::DVector;
 use rbot_core::manipulability::{SpatialManipulability, spatial_report};
+use rbot_core::robot::Robot;
 use rbot_core::robot::presets::Preset;
-use rbot_core::robot::{JointKind, Robot};
 
 use super::{DEFAULT_UR5_DEG, Manipulability3d};
-use crate::robot_view::RobotSource;
+use crate::robot_view::{self, RobotSource};
 
 pub(super) fn deg_to_rad(deg: &[f64]) -> DVector<f64> {
     DVector::from_iterator(deg.len(), deg.iter().map(|d| d.to_radians()))
@@ -19,17 +19,7 @@ pub(super) fn default_pose(preset: Preset, robot: &Robot) -> DVector<f64> {
     if preset == Preset::Ur5 {
         return deg_to_rad(&DEFAULT_UR5_DEG);
     }
-    DVector::from_iterator(
-        robot.dof(),
-        (0..robot.dof()).map(|i| {
-            let (lo, hi) = robot.slider_range(i);
-            let x = match robot.joints()[i].kind {
-                JointKind::Revolute => if i % 2 == 0 { 30_f64 } else { -30_f64 }.to_radians(),
-                JointKind::Prismatic => 0.1,
-            };
-            x.clamp(lo, hi)
-        }),
-    )
+    robot_view::bent_pose(robot)
 }
 
 impl Manipulability3d {

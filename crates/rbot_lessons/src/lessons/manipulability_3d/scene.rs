@@ -12,13 +12,12 @@ use rbot_core::robot::JointKind;
 use rbot_core::se3;
 use rbot_scene::glam::Vec3;
 use rbot_scene::palette::Palette;
-use rbot_scene::view3d::{OrbitCamera, Scene3d, Viewport3d};
+use rbot_scene::view3d::{OrbitCamera, Scene3d};
 
 use super::{CLIP_REACH, Manipulability3d};
 use crate::robot_view::{self, RobotStyle};
 use crate::space::{self, vector_text};
 use crate::url_state::format_number;
-use crate::widgets::{Notice, notice_ui};
 
 const LINEAR_FILL: Color32 = Color32::from_rgba_unmultiplied_const(70, 150, 255, 120);
 const LINEAR_EDGE: Color32 = Color32::from_rgb(90, 170, 255);
@@ -43,17 +42,11 @@ impl Manipulability3d {
             kinematics::chain_state(&self.robot, &self.theta),
             self.report(),
         ) else {
-            notice_ui(
-                ui,
-                Notice::Error,
-                "The joint values are not valid for this robot.",
-            );
+            robot_view::invalid_pose_notice(ui);
             return;
         };
-        let mut scene = Scene3d::new();
-        robot_view::ground_and_base_frame(&mut scene, &palette, &self.robot);
-        robot_view::draw_robot(
-            &mut scene,
+        let mut scene = robot_view::robot_scene(
+            ui,
             &self.robot,
             &state,
             &RobotStyle {
@@ -77,19 +70,14 @@ impl Manipulability3d {
         }
         let legend = self.draw_ellipsoids(&mut scene, &report);
         let home = self.home_camera();
-        let mut camera = self.camera.unwrap_or(home);
         let p = se3::parts(&report.tool).1;
-        let view = Viewport3d::new("m3d_view", &mut camera, home)
-            .size(size)
-            .label(format!(
+        let view = space::show_view(ui, "m3d_view", &mut self.camera, home, &scene, |v| {
+            v.size(size).label(format!(
                 "3D view: {} with its velocity ellipsoids at the tool {}",
                 self.robot.name(),
                 vector_text(p.as_slice())
             ))
-            .show(ui, &scene);
-        if view.camera_changed {
-            self.camera = if camera == home { None } else { Some(camera) };
-        }
+        });
         let rect = view.response.rect;
         let font = egui::FontId::proportional(12.0);
         let bg = ui.visuals().extreme_bg_color.gamma_multiply(0.8);

@@ -2,7 +2,7 @@
 //! about the z axis (count the solutions), their answers computed by [`rbot_core::ik`], the checks
 //! with their hints, and the exercise box of the panel.
 
-use egui::{RichText, Ui};
+use egui::Ui;
 use nalgebra::Vector3;
 use rbot_core::angles::wrap_to_pi;
 use rbot_core::ik::{self, Solutions};
@@ -205,16 +205,14 @@ impl PkExercise {
 
 impl PadenKahan {
     pub(super) fn exercise_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal(|ui| {
-            ui.label(RichText::new("Exercise").strong());
-            if self.seed.new_exercise_button(
-                ui,
-                "New exercise",
-                "Draw another instance (the seed is in the link)",
-            ) {
-                self.exercise = ExerciseState::default();
-            }
-        });
+        if self.seed.heading_ui(
+            ui,
+            "Exercise",
+            "New exercise",
+            "Draw another instance (the seed is in the link)",
+        ) {
+            self.exercise = ExerciseState::default();
+        }
         let inst = PkExercise::new(self.seed.get());
         list_exercise_ui(
             ui,

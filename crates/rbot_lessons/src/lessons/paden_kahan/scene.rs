@@ -7,7 +7,7 @@ use rbot_core::ik::{ElbowIk, Subproblem3, SubproblemStep};
 use rbot_core::kinematics;
 use rbot_scene::glam::Vec3;
 use rbot_scene::palette::Palette;
-use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle, Viewport3d};
+use rbot_scene::view3d::{OrbitCamera, Scene3d, TriadStyle};
 
 use super::construction::{
     COLOR_DELTA, COLOR_Q, Draw, Labels, PICK_P, PICK_Q, draw_handles, draw_sp1, draw_sp2, draw_sp3,
@@ -56,14 +56,9 @@ impl PadenKahan {
             Mode::One | Mode::Two | Mode::Three => self.subproblem_scene(&mut scene, &palette),
         };
         let home = self.home_camera();
-        let mut camera = self.camera.unwrap_or(home);
-        let view = Viewport3d::new("pk_view", &mut camera, home)
-            .size(size)
-            .label(label)
-            .show(ui, &scene);
-        if view.camera_changed {
-            self.camera = if camera == home { None } else { Some(camera) };
-        }
+        let view = space::show_view(ui, "pk_view", &mut self.camera, home, &scene, |v| {
+            v.size(size).label(label)
+        });
         if let (Some(d), Some(k)) = (view.drag, self.mode.input_index()) {
             let delta = Vector3::new(
                 f64::from(d.world_delta.x),

@@ -8,7 +8,9 @@ use super::{
 };
 use crate::Lesson;
 use crate::space;
-use crate::url_state::{ParamIssue, Query, format_list, format_number, read_choice, read_param};
+use crate::url_state::{
+    ChangedParams, ParamIssue, Query, format_list, format_number, read_choice, read_param,
+};
 
 fn vec_param(v: &[f64; 3]) -> String {
     format_list(v.iter().copied(), 3)
@@ -153,58 +155,45 @@ impl PadenKahan {
     /// seed and the camera (the body of [`Lesson::to_query`]).
     pub(super) fn query_pairs(&self) -> Vec<(String, String)> {
         let d = Self::default();
-        let mut out = Vec::new();
-        let mut push = |key: &str, now: String, default: String| {
-            if now != default {
-                out.push((key.to_owned(), now));
-            }
-        };
-        push(
-            "sub",
-            self.mode.param().to_owned(),
-            d.mode.param().to_owned(),
-        );
+        let mut out = ChangedParams::default();
+        out.text("sub", self.mode.param().to_owned(), d.mode.param());
         if let Some(k) = self.mode.input_index() {
             let (now, def) = (&self.inputs[k], &d.inputs[k]);
-            push("p", vec_param(&now.p), vec_param(&def.p));
-            push("q", vec_param(&now.q), vec_param(&def.q));
+            out.text("p", vec_param(&now.p), vec_param(&def.p));
+            out.text("q", vec_param(&now.q), vec_param(&def.q));
             if self.mode == Mode::Two {
-                push("w1", vec_param(&now.axis1), vec_param(&def.axis1));
-                push("w2", vec_param(&now.axis2), vec_param(&def.axis2));
+                out.text("w1", vec_param(&now.axis1), vec_param(&def.axis1));
+                out.text("w2", vec_param(&now.axis2), vec_param(&def.axis2));
             } else {
-                push("w", vec_param(&now.axis1), vec_param(&def.axis1));
+                out.text("w", vec_param(&now.axis1), vec_param(&def.axis1));
             }
             if self.mode == Mode::Three {
-                push(
+                out.text(
                     "delta",
                     format_number(now.delta, 3),
                     format_number(def.delta, 3),
                 );
             }
         } else {
-            push("target", vec_param(&self.target), vec_param(&d.target));
-            push("rpy", vec_param(&self.rpy_deg), vec_param(&d.rpy_deg));
+            out.text("target", vec_param(&self.target), vec_param(&d.target));
+            out.text("rpy", vec_param(&self.rpy_deg), vec_param(&d.rpy_deg));
             // The walk is computed for the target as written (rounded), which is what a link reads.
             let mut written = self.clone();
             written.target = self.target.map(round3);
             written.rpy_deg = self.rpy_deg.map(round3);
             let walk = written.walk();
-            push(
-                "step",
-                written.step_within(&walk).to_string(),
-                "1".to_owned(),
-            );
-            push(
+            out.text("step", written.step_within(&walk).to_string(), "1");
+            out.text(
                 "branch",
                 (written.branch_within(&walk) + 1).to_string(),
-                "1".to_owned(),
+                "1",
             );
         }
-        self.seed.push_param(&mut out);
+        out.seed(self.seed);
         if let Some(c) = &self.camera {
-            space::push_camera(&mut out, c, &self.home_camera());
+            out.camera(c, &self.home_camera());
         }
-        out
+        out.into_pairs()
     }
 
     /// Resets the lesson, then applies `query` (the body of [`Lesson::apply_query`]).

@@ -7,7 +7,6 @@ use rbot_core::{se3, so3, velocity};
 
 use crate::exercise::{ExerciseState, Feedback, list_exercise_ui, parse_numbers};
 use crate::format::compact;
-use crate::lessons::screws_and_twists::exercises_heading_ui;
 use crate::space::SplitMix64;
 use crate::url_state::format_number;
 
@@ -142,7 +141,12 @@ pub fn check_speed_answer(inst: &Instance, answer: f64) -> Feedback {
 
 impl RigidBodyVelocity {
     pub(super) fn exercises_ui(&mut self, ui: &mut Ui) {
-        if exercises_heading_ui(ui, &mut self.seed) {
+        if self.seed.heading_ui(
+            ui,
+            "Exercises",
+            "New exercise",
+            "Draw another random instance (the seed is kept in the link)",
+        ) {
             self.ex_twist = ExerciseState::default();
             self.ex_speed = ExerciseState::default();
         }

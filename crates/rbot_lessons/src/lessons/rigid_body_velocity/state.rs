@@ -1,8 +1,9 @@
 //! The URL state (see the module documentation for the parameters): what the lesson writes, leaving
 //! defaults out, and how a link is read back, each bad value reported and ignored.
 
-use crate::lessons::screws_and_twists::{ChangedParams, read_seed_and_camera};
-use crate::url_state::{ParamIssue, Query, read_choice, read_number, read_vec3};
+use crate::url_state::{
+    ChangedParams, ParamIssue, Query, read_choice, read_number, read_seed_and_camera, read_vec3,
+};
 
 use super::{
     ANGLE_RANGE_DEG, AXIS_LIMIT, POSITION_LIMIT, RigidBodyVelocity, TIME_RANGE, TWIST_LIMIT,

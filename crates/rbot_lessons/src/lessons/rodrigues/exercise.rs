@@ -2,7 +2,7 @@
 //! the same rotation accepted), and a target rotation to build with the axis and angle controls;
 //! the instance drawn from the seed, the checks, their UI.
 
-use egui::{RichText, Ui};
+use egui::Ui;
 use nalgebra::{Matrix3, Vector3};
 use rbot_core::angles::wrap_to_pi;
 use rbot_core::so3;
@@ -130,16 +130,14 @@ impl super::Rodrigues {
     }
 
     pub(super) fn exercises_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal(|ui| {
-            ui.label(RichText::new("Exercises").strong());
-            if self.seed.new_exercise_button(
-                ui,
-                "New exercise",
-                "Draw another random instance (the seed is in the link)",
-            ) {
-                self.exercises = Default::default();
-            }
-        });
+        if self.seed.heading_ui(
+            ui,
+            "Exercises",
+            "New exercise",
+            "Draw another random instance (the seed is in the link)",
+        ) {
+            self.exercises = Default::default();
+        }
         let instance = self.exercise();
         let verdict = self.check_target();
         let [ex1, ex2] = &mut self.exercises;

@@ -159,18 +159,16 @@ impl RotationComposition {
     /// The exercises: the seed with "New exercise", exercise 1 (build the rotation, with the goal
     /// frame toggle) and exercise 2 (pick the product).
     pub(super) fn exercises_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal(|ui| {
-            ui.label(RichText::new("Exercises").strong());
-            ui.label(RichText::new(format!("(instance {})", self.seed.get())).weak());
-            if self
-                .seed
-                .new_exercise_button(ui, "New exercise", "Draw another random instance")
-            {
-                self.build = ExerciseState::default();
-                self.product = ExerciseState::default();
-                self.product_choice = None;
-            }
-        });
+        if self.seed.heading_ui(
+            ui,
+            "Exercises",
+            "New exercise",
+            "Draw another random instance",
+        ) {
+            self.build = ExerciseState::default();
+            self.product = ExerciseState::default();
+            self.product_choice = None;
+        }
         let task = self.build_task();
         let goal = compose(&task);
         let mine = compose(&self.steps);

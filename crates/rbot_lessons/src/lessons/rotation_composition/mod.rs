@@ -27,6 +27,7 @@ use rbot_scene::view3d::OrbitCamera;
 
 use crate::exercise::{ExerciseSeed, ExerciseState};
 use crate::layout::{self, SidePanel};
+use crate::playback::Playback;
 use crate::space::{self, SEED_KEY};
 use crate::url_state::{ParamIssue, Query};
 use crate::{Chapter, Lesson};
@@ -64,10 +65,9 @@ pub const SAME_ROTATION_TOLERANCE: f64 = 1e-3;
 #[derive(Clone, Debug)]
 pub struct RotationComposition {
     steps: Vec<ElementaryRotation>,
-    /// How many steps are applied in the view (the scrubber), `0..=steps.len()`.
-    shown: usize,
-    /// While playing: the progress in `[0, 1)` of step `shown + 1`.
-    playing: Option<f64>,
+    /// How many steps are applied in the view (`0..=steps.len()`), and while playing how far the
+    /// next one has turned ([`Playback::phase`]).
+    playback: Playback,
     show_reverse: bool,
     show_goal: bool,
     camera: Option<OrbitCamera>,
@@ -81,9 +81,8 @@ impl Default for RotationComposition {
     fn default() -> Self {
         let steps = default_steps();
         Self {
-            shown: steps.len(),
+            playback: Playback::new(steps.len(), 1.0 / SECONDS_PER_STEP),
             steps,
-            playing: None,
             show_reverse: false,
             show_goal: false,
             camera: None,
@@ -115,7 +114,7 @@ impl Lesson for RotationComposition {
 
     fn ui(&mut self, ui: &mut Ui) {
         let frames = compose_steps(&self.steps);
-        self.shown = self.shown.min(self.steps.len());
+        self.playback.clamp(self.steps.len());
         layout::two_pane(
             ui,
             self,
@@ -163,25 +162,7 @@ impl Lesson for RotationComposition {
     }
 
     fn step(&mut self, dt_secs: f64) -> bool {
-        let Some(t) = self.playing else {
-            return false;
-        };
-        if self.shown >= self.steps.len() || !dt_secs.is_finite() {
-            self.playing = None;
-            return false;
-        }
-        let t = t + dt_secs.max(0.0) / SECONDS_PER_STEP;
-        if t >= 1.0 {
-            self.shown += 1;
-            if self.shown >= self.steps.len() {
-                self.playing = None;
-                return false;
-            }
-            self.playing = Some(0.0);
-        } else {
-            self.playing = Some(t);
-        }
-        true
+        self.playback.advance(dt_secs, self.steps.len(), 1)
     }
 
     fn reset(&mut self) {

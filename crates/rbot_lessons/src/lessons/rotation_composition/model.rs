@@ -148,19 +148,18 @@ impl RotationComposition {
                 ..*s
             })
             .collect();
-        self.shown = self.steps.len();
-        self.playing = None;
+        self.playback.to_end(self.steps.len());
         true
     }
 
     /// How many steps are applied in the view.
     pub fn shown(&self) -> usize {
-        self.shown
+        self.playback.position
     }
 
     /// `true` while Play animates.
     pub fn is_playing(&self) -> bool {
-        self.playing.is_some()
+        self.playback.is_playing()
     }
 
     /// The composition of all steps, [`compose`].
@@ -171,8 +170,10 @@ impl RotationComposition {
     /// The frame shown in the view: `R` after `shown` steps, plus the part of the next step played
     /// so far, and the index of the step being applied (if any).
     pub(super) fn shown_rotation(&self, frames: &[Matrix3<f64>]) -> Matrix3<f64> {
-        let base = frames[self.shown.min(frames.len() - 1)];
-        match (self.playing, self.steps.get(self.shown)) {
+        let shown = self.playback.position;
+        let base = frames[shown.min(frames.len() - 1)];
+        let playing = self.playback.is_playing().then(|| self.playback.phase());
+        match (playing, self.steps.get(shown)) {
             (Some(t), Some(step)) => ElementaryRotation {
                 angle: step.angle * t,
                 ..*step
@@ -184,21 +185,11 @@ impl RotationComposition {
 
     /// The step whose axis is drawn: the one playing, else the last one applied.
     pub(super) fn highlighted_step(&self) -> Option<usize> {
-        if self.playing.is_some() && self.shown < self.steps.len() {
-            Some(self.shown)
+        let shown = self.playback.position;
+        if self.playback.is_playing() && shown < self.steps.len() {
+            Some(shown)
         } else {
-            self.shown.checked_sub(1)
+            shown.checked_sub(1)
         }
-    }
-
-    /// Starts Play: from the first step if all are applied (nothing to play without steps).
-    pub(super) fn play(&mut self) {
-        if self.steps.is_empty() {
-            return;
-        }
-        if self.shown >= self.steps.len() {
-            self.shown = 0;
-        }
-        self.playing = Some(0.0);
     }
 }

@@ -14,6 +14,7 @@ use super::model::{
 use super::{MAX_STEPS, RotationComposition, SAME_ROTATION_TOLERANCE, STEP_ANGLE_RANGE_DEG};
 use crate::Lesson;
 use crate::format;
+use crate::playback::PlaybackUi;
 use crate::space;
 use crate::widgets::{
     MatrixTerm, Notice, blocks_in_rows, matrix_equation_ui, notice_ui, value_row,
@@ -49,8 +50,7 @@ impl RotationComposition {
                     self.steps.remove(k);
                 }
             }
-            self.shown = self.steps.len();
-            self.playing = None;
+            self.playback.to_end(self.steps.len());
         }
         ui.horizontal_wrapped(|ui| {
             if ui
@@ -61,16 +61,14 @@ impl RotationComposition {
                 .clicked()
             {
                 self.steps.push(new_step());
-                self.shown = self.steps.len();
-                self.playing = None;
+                self.playback.to_end(self.steps.len());
             }
             if ui
                 .add_enabled(!self.steps.is_empty(), egui::Button::new("Clear"))
                 .clicked()
             {
                 self.steps.clear();
-                self.shown = 0;
-                self.playing = None;
+                self.playback.rewind();
             }
             if ui
                 .button("Reset")
@@ -89,7 +87,7 @@ impl RotationComposition {
     fn step_row_ui(&mut self, ui: &mut Ui, k: usize) -> Option<RowAction> {
         let n = self.steps.len();
         let mut action: Option<(usize, RowAction)> = None;
-        let applied = k < self.shown;
+        let applied = k < self.playback.position;
         ui.horizontal(|ui| {
             let number = RichText::new(format!("{}.", k + 1)).monospace();
             ui.label(if applied {
@@ -204,48 +202,11 @@ impl RotationComposition {
     pub(super) fn scrubber_ui(&mut self, ui: &mut Ui) {
         let n = self.steps.len();
         ui.label(RichText::new("Step through").strong());
-        ui.horizontal_wrapped(|ui| {
-            let mut shown = self.shown;
-            let r = ui.add_enabled(
-                n > 0,
-                Slider::new(&mut shown, 0..=n)
-                    .text("steps applied")
-                    .integer(),
-            );
-            if r.changed() {
-                self.shown = shown.min(n);
-                self.playing = None;
-            }
-        });
-        ui.horizontal(|ui| {
-            if self.playing.is_some() {
-                if ui.button("Pause").clicked() {
-                    self.playing = None;
-                }
-            } else if ui
-                .add_enabled(n > 0, egui::Button::new("Play"))
-                .on_hover_text(
-                    "Animate the steps one after the other (from the start if all are applied)",
-                )
-                .clicked()
-            {
-                self.play();
-            }
-            if ui
-                .add_enabled(self.shown > 0, egui::Button::new("Step back"))
-                .clicked()
-            {
-                self.shown -= 1;
-                self.playing = None;
-            }
-            if ui
-                .add_enabled(self.shown < n, egui::Button::new("Step forward"))
-                .clicked()
-            {
-                self.shown += 1;
-                self.playing = None;
-            }
-        });
+        self.playback.ui(
+            ui,
+            n,
+            &PlaybackUi::new("steps applied").rewind(Some("Rewind")),
+        );
         ui.checkbox(
             &mut self.show_reverse,
             "Reverse order: compare side by side",
@@ -277,7 +238,7 @@ impl RotationComposition {
 
     /// The product written out: the factors of `R_k` in order, then `R_k`.
     pub(super) fn product_ui(&self, ui: &mut Ui, frames: &[Matrix3<f64>]) {
-        let k = self.shown;
+        let k = self.playback.position;
         let partial = &self.steps[..k];
         ui.label(
             RichText::new(product_expression(&format!("R{}", subscript(k)), partial)).strong(),

@@ -8,7 +8,7 @@ use rbot_core::rotation::{ElementaryRotation, Frame, compose};
 use rbot_core::so3;
 use rbot_scene::glam;
 use rbot_scene::palette::Palette;
-use rbot_scene::view3d::{AXIS_COLORS, OrbitCamera, Scene3d, TriadStyle, Viewport3d};
+use rbot_scene::view3d::{AXIS_COLORS, OrbitCamera, Scene3d, TriadStyle};
 
 use super::RotationComposition;
 use super::model::{frame_word, reversed};
@@ -42,7 +42,6 @@ impl RotationComposition {
     pub(super) fn scene_ui(&mut self, ui: &mut Ui, frames: &[Matrix3<f64>], size: EVec2) {
         let palette = Palette::for_ui(ui);
         let home = self.home_camera();
-        let mut camera = self.camera.unwrap_or(home);
         let mut scene = Scene3d::new();
         space::ground_and_world_frame(&mut scene, &palette, 1.5);
         let origin = Vector3::zeros();
@@ -50,7 +49,7 @@ impl RotationComposition {
         for (j, r) in frames
             .iter()
             .enumerate()
-            .take(self.shown.min(frames.len()))
+            .take(self.playback.position.min(frames.len()))
             .skip(1)
         {
             scene.triad(
@@ -75,10 +74,10 @@ impl RotationComposition {
             &TriadStyle {
                 length: 1.0,
                 opacity: 1.0,
-                name: if self.playing.is_some() {
+                name: if self.playback.is_playing() {
                     String::new()
                 } else {
-                    self.shown.to_string()
+                    self.playback.position.to_string()
                 },
                 axis_labels: true,
             },
@@ -130,13 +129,9 @@ impl RotationComposition {
                 palette.text,
             );
         }
-        let view = Viewport3d::new("rc_view", &mut camera, home)
-            .size(size)
-            .label("Frames after each step")
-            .show(ui, &scene);
-        if view.camera_changed {
-            self.camera = if camera == home { None } else { Some(camera) };
-        }
+        space::show_view(ui, "rc_view", &mut self.camera, home, &scene, |v| {
+            v.size(size).label("Frames after each step")
+        });
     }
 }
 

@@ -94,8 +94,8 @@ impl RotationComposition {
         if tokens != default_tokens {
             out.push(("steps".to_owned(), tokens.join(",")));
         }
-        if self.shown != self.steps.len() {
-            out.push(("at".to_owned(), self.shown.to_string()));
+        if self.playback.position != self.steps.len() {
+            out.push(("at".to_owned(), self.playback.position.to_string()));
         }
         if self.show_reverse {
             out.push(("reverse".to_owned(), "1".to_owned()));
@@ -126,7 +126,7 @@ impl RotationComposition {
         if let Some(v) = query.get("at") {
             let n = self.steps.len();
             match v.trim().parse::<usize>() {
-                Ok(k) if k <= n => self.shown = k,
+                Ok(k) if k <= n => self.playback.position = k,
                 _ => issues.push(ParamIssue::new(
                     "at",
                     v,

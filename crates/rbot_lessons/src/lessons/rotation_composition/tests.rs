@@ -102,8 +102,13 @@ fn build_check_accepts_equivalent_sequences() {
 #[test]
 fn play_advances_through_the_steps() {
     let mut lesson = RotationComposition::default();
-    lesson.play();
-    assert_eq!(lesson.shown(), 0);
+    let steps = lesson.shown();
+    lesson.playback.play(steps);
+    assert_eq!(
+        lesson.shown(),
+        0,
+        "all steps were applied, so Play starts from the first"
+    );
     let mut frames = 0;
     while lesson.step(0.1) {
         frames += 1;

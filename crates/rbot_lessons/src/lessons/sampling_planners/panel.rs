@@ -121,7 +121,12 @@ impl SamplingPlanners {
         ui.label(RichText::new("Replay").strong());
         // The shared controls size their sliders; the scope keeps that to them.
         ui.scope(|ui| {
-            self.playback.ui(ui, total, &PlaybackUi::new("iteration"));
+            self.playback.ui(
+                ui,
+                total,
+                &PlaybackUi::new("iteration")
+                    .timeline_hover("How many steps of the recorded run are drawn"),
+            );
         });
     }
 
@@ -236,27 +241,10 @@ impl SamplingPlanners {
         if !has_path {
             return;
         }
-        // The clock's own controls would say "Play", which the replay's button says already.
-        ui.horizontal(|ui| {
-            let text = if self.motion.is_playing() {
-                "Pause motion"
-            } else {
-                "Play motion"
-            };
-            if ui.button(text).clicked() {
-                self.motion.toggle();
-            }
-            let mut t = self.motion.t;
-            if ui
-                .add(
-                    Slider::new(&mut t, self.motion.range())
-                        .text("t")
-                        .max_decimals(3),
-                )
-                .changed()
-            {
-                self.motion.seek(t);
-            }
-        });
+        // "Play motion": the replay's button above already says "Play".
+        self.motion
+            .ui_named(ui, ["Play motion", "Pause motion"], "", |s| {
+                s.text("t").max_decimals(3)
+            });
     }
 }

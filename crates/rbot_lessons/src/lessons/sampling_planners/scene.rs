@@ -159,9 +159,7 @@ impl SamplingPlanners {
 
     fn cspace_ui(&mut self, ui: &mut Ui, size: EVec2) {
         let palette = Palette::for_ui(ui);
-        #[expect(clippy::cast_precision_loss, reason = "N = 128")]
-        let nf = RESOLUTION as f32;
-        let home = Camera2d::new(Vec2::new(0.45 * nf, -0.55 * nf), 0.6 * nf);
+        let home = cspace_view::home_camera(RESOLUTION);
         let mut camera = self.camera.unwrap_or(home);
         let k = self.shown_steps();
         let space = self.space();
@@ -180,34 +178,7 @@ impl SamplingPlanners {
             &picture.colors,
             picture.version,
             |p| {
-                for (kk, deg) in [-180, -90, 0, 90, 180].into_iter().enumerate() {
-                    #[expect(clippy::cast_precision_loss, reason = "kk ≤ 4")]
-                    let frac = kk as f32 / 4.0;
-                    p.label(
-                        Vec2::new(frac * nf, -nf),
-                        EVec2::new(0.0, 14.0),
-                        &format!("{deg}°"),
-                        palette.text,
-                    );
-                    p.label(
-                        Vec2::new(0.0, -nf + frac * nf),
-                        EVec2::new(-24.0, 0.0),
-                        &format!("{deg}°"),
-                        palette.text,
-                    );
-                }
-                p.label(
-                    Vec2::new(nf / 2.0, -nf),
-                    EVec2::new(0.0, 30.0),
-                    "θ1 →",
-                    palette.text,
-                );
-                p.label(
-                    Vec2::new(0.0, -0.375 * nf),
-                    EVec2::new(-26.0, 0.0),
-                    "θ2 ↑",
-                    palette.text,
-                );
+                cspace_view::draw_axes(p, RESOLUTION, palette.text);
                 vis.draw(p, &torus_pieces);
                 for (a, b) in torus_pieces(edge.a, edge.b) {
                     p.segment(a, b, Stroke::new(2.0, EXERCISE_COLOR));

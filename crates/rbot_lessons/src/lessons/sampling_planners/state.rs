@@ -10,7 +10,9 @@ use super::{
     World,
 };
 use crate::space::parse_seed;
-use crate::url_state::{ParamIssue, Query, format_number, read_choice, read_number, read_param};
+use crate::url_state::{
+    ChangedParams, ParamIssue, Query, format_number, read_choice, read_number, read_param,
+};
 
 fn planner_index(p: Planner) -> usize {
     PLANNERS.iter().position(|e| e.0 == p).unwrap_or(0)
@@ -34,42 +36,29 @@ impl SamplingPlanners {
     /// The URL state, in `query_keys` order, leaving out what equals the default.
     pub(super) fn query_pairs(&self) -> Vec<(String, String)> {
         let d = Self::default();
-        let mut out = Vec::new();
-        let mut push = |key: &str, value: String, default: String| {
-            if value != default {
-                out.push((key.to_owned(), value));
-            }
-        };
-        push(
+        let mut out = ChangedParams::default();
+        out.text(
             "planner",
             PLANNERS[planner_index(self.planner)].1.to_owned(),
-            PLANNERS[planner_index(d.planner)].1.to_owned(),
+            PLANNERS[planner_index(d.planner)].1,
         );
-        push(
-            "world",
-            self.world.slug().to_owned(),
-            d.world.slug().to_owned(),
-        );
-        push(
-            "obs",
-            self.preset.slug().to_owned(),
-            d.preset.slug().to_owned(),
-        );
-        push("pseed", self.plan_seed.to_string(), d.plan_seed.to_string());
-        push(
+        out.text("world", self.world.slug().to_owned(), d.world.slug());
+        out.text("obs", self.preset.slug().to_owned(), d.preset.slug());
+        out.text("pseed", self.plan_seed.to_string(), d.plan_seed.to_string());
+        out.text(
             "eps",
             format_number(self.step_size, 3),
             format_number(d.step_size, 3),
         );
-        push("n", self.samples.to_string(), d.samples.to_string());
-        push("k", self.neighbours.to_string(), d.neighbours.to_string());
+        out.text("n", self.samples.to_string(), d.samples.to_string());
+        out.text("k", self.neighbours.to_string(), d.neighbours.to_string());
         // Left out while the whole run is shown; before the run is recorded, any `it=` read is kept.
         let shown = self.playback.position;
         if shown < self.recorded_steps().unwrap_or(usize::MAX) {
-            out.push(("it".to_owned(), shown.to_string()));
+            out.set("it", shown.to_string());
         }
-        self.seed.push_param(&mut out);
-        out
+        out.seed(self.seed);
+        out.into_pairs()
     }
 
     /// Applies a URL state to a reset lesson; what cannot be read is reported and left at its

@@ -2,11 +2,11 @@
 //! checks of a typed unit screw and of a typed pitch with their hints, and their UI — with the
 //! exercises' heading row `rigid_body_velocity` shares.
 
-use egui::{RichText, Ui};
+use egui::Ui;
 use nalgebra::{Vector3, Vector6};
 use rbot_core::screw::{Pitch, ScrewError, Twist};
 
-use crate::exercise::{ExerciseSeed, ExerciseState, Feedback, list_exercise_ui, parse_numbers};
+use crate::exercise::{ExerciseState, Feedback, list_exercise_ui, parse_numbers};
 use crate::format::compact;
 use crate::space::SplitMix64;
 use crate::url_state::format_number;
@@ -175,25 +175,14 @@ pub fn parse_pitch(input: &str) -> Option<Option<f64>> {
     crate::exercise::parse_answer(&t).map(Some)
 }
 
-/// The exercises' heading row: "Exercises", the "New exercise" button and the seed. Returns `true`
-/// when the button was pressed: the seed has advanced and the lesson clears its answers.
-pub(crate) fn exercises_heading_ui(ui: &mut Ui, seed: &mut ExerciseSeed) -> bool {
-    ui.horizontal(|ui| {
-        ui.label(RichText::new("Exercises").strong());
-        let pressed = seed.new_exercise_button(
-            ui,
-            "New exercise",
-            "Draw another random instance (the seed is kept in the link)",
-        );
-        ui.label(RichText::new(format!("seed {}", seed.get())).weak());
-        pressed
-    })
-    .inner
-}
-
 impl ScrewsAndTwists {
     pub(super) fn exercises_ui(&mut self, ui: &mut Ui) {
-        if exercises_heading_ui(ui, &mut self.seed) {
+        if self.seed.heading_ui(
+            ui,
+            "Exercises",
+            "New exercise",
+            "Draw another random instance (the seed is kept in the link)",
+        ) {
             self.ex_screw = ExerciseState::default();
             self.ex_pitch = ExerciseState::default();
         }

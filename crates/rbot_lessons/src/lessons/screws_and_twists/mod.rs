@@ -24,9 +24,8 @@
 //! - `exercise.rs` — the seeded exercises: the unit screw of an axis, the pitch of a twist;
 //! - `tests.rs` — the unit tests.
 //!
-//! `rigid_body_velocity` uses from here (`pub(crate)`) the exercises' heading row, the faint
-//! start-pose body, the narrow view size, the URL writer `ChangedParams` and the seed-and-camera
-//! reader.
+//! `rigid_body_velocity` uses from here (`pub(crate)`) the faint start-pose body and the narrow
+//! view size.
 
 mod exercise;
 mod model;
@@ -39,9 +38,7 @@ mod tests;
 
 pub use exercise::{Instance, check_pitch_answer, check_screw_answer, parse_pitch};
 // What `rigid_body_velocity` shares.
-pub(crate) use exercise::exercises_heading_ui;
 pub(crate) use scene::{faint_body, narrow_view_size};
-pub(crate) use state::{ChangedParams, read_seed_and_camera};
 
 use std::ops::RangeInclusive;
 

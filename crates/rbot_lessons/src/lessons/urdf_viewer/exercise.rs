@@ -229,16 +229,14 @@ impl JointExercise {
 
 impl UrdfViewer {
     pub(super) fn exercise_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal(|ui| {
-            ui.label(RichText::new("Exercise").strong());
-            if self.seed.new_exercise_button(
-                ui,
-                "New exercise",
-                "Generate another joint (the seed is in the link)",
-            ) {
-                self.exercise = ExerciseState::default();
-            }
-        });
+        if self.seed.heading_ui(
+            ui,
+            "Exercise",
+            "New exercise",
+            "Generate another joint (the seed is in the link)",
+        ) {
+            self.exercise = ExerciseState::default();
+        }
         let inst = JointExercise::new(self.seed.get());
         egui::Frame::group(ui.style()).show(ui, |ui| {
             ui.set_width(ui.available_width());

@@ -6,13 +6,11 @@ use egui::{RichText, Ui, Vec2 as EVec2};
 use nalgebra::Vector3;
 use rbot_core::robot::Robot;
 use rbot_core::se3;
-use rbot_scene::palette::Palette;
-use rbot_scene::view3d::{OrbitCamera, PickId, PickShape, Scene3d, Viewport3d};
+use rbot_scene::view3d::{OrbitCamera, PickId, PickShape, Viewport3d};
 
 use super::UrdfViewer;
 use crate::robot_view::{self, RobotStyle};
 use crate::space::{self, vector_text};
-use crate::widgets::{Notice, notice_ui};
 
 impl UrdfViewer {
     pub(super) fn home_camera(&self) -> OrbitCamera {
@@ -20,19 +18,12 @@ impl UrdfViewer {
     }
 
     pub(super) fn scene_ui(&mut self, ui: &mut Ui, size: EVec2) {
-        let palette = Palette::for_ui(ui);
         let Some(state) = self.state() else {
-            notice_ui(
-                ui,
-                Notice::Error,
-                "The joint values are not valid for this robot.",
-            );
+            robot_view::invalid_pose_notice(ui);
             return;
         };
-        let mut scene = Scene3d::new();
-        robot_view::ground_and_base_frame(&mut scene, &palette, &self.robot);
-        robot_view::draw_robot(
-            &mut scene,
+        let mut scene = robot_view::robot_scene(
+            ui,
             &self.robot,
             &state,
             &RobotStyle {
