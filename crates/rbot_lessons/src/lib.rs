@@ -6,7 +6,39 @@
 //! depends on egui and egui_plot but never on eframe, so the same lessons run in the app, in an
 //! embedded widget and in `egui_kittest` tests.
 //!
-//! Conventions shown to students: angles in degrees in the UI (radians inside), twists as `[ω; v]`.
+//! ## Conventions
+//! - Shown to students: angles in degrees (radians inside), twists and screws as `[ω; v]`, angular
+//!   part first — said wherever one is shown.
+//! - A lesson's whole state is in its struct (`Default` is a first visit) and round-trips through
+//!   the URL: `apply_query(to_query())` on a fresh lesson reproduces it with no issue. A bad
+//!   parameter becomes a [`ParamIssue`] with the reason, never a panic, and the default is kept.
+//! - Singular and degenerate cases are shown as what they are (exact zeros, `∞`, "no solution"),
+//!   never hidden `NaN`s; sizes a student can type are bounded with a message.
+//! - A lesson module is one file until it passes about 800 lines, then a folder with the same parts
+//!   in every folder: `mod.rs` (doc with the URL parameters, struct, `impl Lesson`), `model.rs`,
+//!   `state.rs` (URL state), `panel.rs` (controls and values), `scene.rs` (the view),
+//!   `exercise.rs`, `tests.rs`, and a file named for any further large concern. No file under
+//!   [`lessons`] keeps more than about 1 000 lines.
+//! - What two lessons need is written once, in the shared modules below.
+//!
+//! ## Modules
+//! - [`lessons`]: one module per lesson (see [`registry::all_lessons`] for the list, in course order).
+//! - [`registry`]: the one list; the app's index, the URL router, the embed loader and the snapshot
+//!   test all read it.
+//! - [`url_state`]: bounded query parsing ([`Query`], [`ParamIssue`]) and the readers and writer of
+//!   numbers, vectors, angles in degrees, choices and flags.
+//! - [`playback`]: [`playback::Playback`], the play head of a recorded run (searches, planners,
+//!   simulations), and [`playback::Clock`], a continuous animation time.
+//! - [`exercise`]: self-checking exercises and [`exercise::ExerciseSeed`] (`seed=`, "New exercise").
+//! - [`widgets`] and [`format`](mod@format): matrices, equations with live numbers, labelled values, tables,
+//!   legends, notices; how numbers are written.
+//! - [`layout`]: the two-pane layout (side panel and view when wide, one column when narrow).
+//! - [`space`]: the 3D lessons' conversions to `rbot_scene`, the camera parameter and
+//!   [`space::show_view`], the seeded generator.
+//! - [`robot_view`]: the chapter-4 lessons' robot picker, joint sliders, `robot=` / `q=` and the
+//!   robot's 3D drawing.
+//! - `cspace_view` (crate-private): the chapter-6 lessons' C-space picture of the 2R arm.
+//! - [`files`]: dropped, pasted or picked files, bounded, for the URDF lessons.
 
 pub(crate) mod cspace_view;
 pub mod exercise;

@@ -19,7 +19,7 @@ use crate::space;
 
 const COLOR_GHOST: Color32 = Color32::from_rgba_unmultiplied_const(150, 160, 200, 80);
 
-/// The home camera of the subproblem views (the elbow view uses [`robot_view::home_camera`]).
+/// The home camera of the subproblem views (the elbow view uses [`elbow_camera`]).
 pub fn subproblem_camera() -> OrbitCamera {
     OrbitCamera::new(
         Vec3::new(0.0, 0.0, 0.3),
