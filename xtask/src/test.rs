@@ -5,12 +5,19 @@
 //! 2. `cargo fmt --check`, the layering check, clippy with `-D warnings` (native, then wasm),
 //! 3. native tests: unit, property, doc and `egui_kittest` snapshot tests (wgpu on lavapipe),
 //! 4. rustdoc with `-D warnings`,
-//! 5. `wasm-pack test --headless --chrome` of rbot_core in Debian's Chromium (fails if the browser
-//!    ran no tests),
+//! 5. `wasm-pack test --headless --chrome` of rbot_core in Debian's Chromium (fails unless every
+//!    browser test module passed tests),
 //! 6. the release web build, then the browser end-to-end tests (playwright-core + Chromium).
+//!
+//! The release web build (6) starts right after the set-up and runs alongside steps 2–5, in its own
+//! target folder (`target/web`) so that it never waits for their cargo lock: its long
+//! single-threaded end (fat LTO of the whole app into one wasm) then uses the core the other steps
+//! leave idle. Its output is printed, and its step recorded, when the end-to-end tests need it. Each
+//! step's time is its own wall-clock time; the total is the wall-clock time of the whole command.
 
 use std::os::unix::fs::PermissionsExt as _;
 use std::process::Command;
+use std::time::Instant;
 
 use crate::tools::{self, CHROMEDRIVER, CHROMIUM};
 use crate::util::{self, cargo, check_args, cmd, exec, run_captured, timed};
@@ -33,6 +40,11 @@ impl Runner {
     fn step(&mut self, name: &'static str, f: &mut dyn FnMut() -> Result<String, String>) -> bool {
         println!("\n==== {name} ====");
         let (result, secs) = timed(f);
+        self.record(name, result, secs)
+    }
+
+    /// Records a step that ran elsewhere (the web build's thread); returns whether it passed.
+    fn record(&mut self, name: &'static str, result: Result<String, String>, secs: f64) -> bool {
         if let Err(e) = &result {
             eprintln!("---- {name} FAILED: {e}");
         }
@@ -41,13 +53,12 @@ impl Runner {
         ok
     }
 
-    /// Prints the summary table; `Err` if any step failed.
-    fn summary(&self) -> Result<(), String> {
+    /// Prints the summary table (each step's own time, then the command's wall-clock time since
+    /// `started`); `Err` if any step failed.
+    fn summary(&self, started: Instant) -> Result<(), String> {
         println!("\n==== summary ====");
         let mut failed = 0;
-        let mut total = 0.0;
         for s in &self.steps {
-            total += s.secs;
             let (mark, detail) = match &s.result {
                 Ok(d) => ("ok  ", d.clone()),
                 Err(e) => {
@@ -58,8 +69,8 @@ impl Runner {
             println!("{mark}  {:>6.1} s  {:<58} {detail}", s.secs, s.name);
         }
         println!(
-            "total {:.1} min; browser screenshots in {}",
-            total / 60.0,
+            "total {:.1} min (wall clock); browser screenshots in {}",
+            started.elapsed().as_secs_f64() / 60.0,
             artefacts_dir().display()
         );
         if failed == 0 {
@@ -87,12 +98,70 @@ fn cargo_step(
 /// `cargo xtask test`.
 pub fn run(args: &[String]) -> Result<(), String> {
     check_args(args, &[], &[])?;
+    let started = Instant::now();
     let mut r = Runner::default();
     if !r.step("set-up (tools, Debian and npm packages)", &mut || {
         tools::run(&[]).map(|()| "installed".to_owned())
     }) {
-        return r.summary();
+        return r.summary(started);
     }
+    let site = web::default_site_dir();
+    let web_site = site.clone();
+    println!(
+        "\n==== web build (release) started alongside the next steps; its log follows later ===="
+    );
+    let web_job = std::thread::spawn(move || {
+        let mut log = String::new();
+        let (result, secs) =
+            timed(|| web::build_logged(web::Profile::Release, &web_site, &mut log));
+        (result, secs, log)
+    });
+    static_checks(&mut r);
+    r.step(
+        "native tests (unit, property, doc, kittest snapshots)",
+        &mut native_tests,
+    );
+    r.step("rustdoc -D warnings", &mut || {
+        cargo_step(
+            &["doc", "--workspace", "--no-deps", "--exclude", "xtask"],
+            &[("RUSTDOCFLAGS", "-D warnings".into())],
+            "clean",
+        )
+    });
+    r.step(
+        "rbot_core in Chromium (wasm-pack test --headless --chrome)",
+        &mut browser_unit_tests,
+    );
+    println!("\n==== web build (release; ran alongside the steps above) ====");
+    let (result, secs, log) = web_job.join().unwrap_or_else(|_| {
+        (
+            Err("the web build thread panicked".to_owned()),
+            0.0,
+            String::new(),
+        )
+    });
+    print!("{log}");
+    let built = r.record(
+        "web build (release, alongside the steps above)",
+        result.map(|()| {
+            let bytes = std::fs::metadata(web::wasm_path(&site)).map_or(0, |m| m.len());
+            format!("{:.2} MB wasm", bytes as f64 / 1e6)
+        }),
+        secs,
+    );
+    if built {
+        r.step(
+            "browser end-to-end (playwright-core + Chromium)",
+            &mut || end_to_end(&site),
+        );
+    } else {
+        steps_skipped("browser end-to-end: skipped because the web build failed");
+    }
+    r.summary(started)
+}
+
+/// Steps 2: formatting, the layering check and clippy, native and for the browser.
+fn static_checks(r: &mut Runner) {
     r.step("rustfmt", &mut || {
         cargo_step(&["fmt", "--all", "--", "--check"], &[], "formatted")
     });
@@ -142,37 +211,6 @@ pub fn run(args: &[String]) -> Result<(), String> {
             )
         },
     );
-    r.step(
-        "native tests (unit, property, doc, kittest snapshots)",
-        &mut native_tests,
-    );
-    r.step("rustdoc -D warnings", &mut || {
-        cargo_step(
-            &["doc", "--workspace", "--no-deps", "--exclude", "xtask"],
-            &[("RUSTDOCFLAGS", "-D warnings".into())],
-            "clean",
-        )
-    });
-    r.step(
-        "rbot_core in Chromium (wasm-pack test --headless --chrome)",
-        &mut browser_unit_tests,
-    );
-    let site = web::default_site_dir();
-    let built = r.step("web build (release)", &mut || {
-        web::build(web::Profile::Release, &site).map(|()| {
-            let bytes = std::fs::metadata(web::wasm_path(&site)).map_or(0, |m| m.len());
-            format!("{:.2} MB wasm", bytes as f64 / 1e6)
-        })
-    });
-    if built {
-        r.step(
-            "browser end-to-end (playwright-core + Chromium)",
-            &mut || end_to_end(&site),
-        );
-    } else {
-        steps_skipped("browser end-to-end: skipped because the web build failed");
-    }
-    r.summary()
 }
 
 fn steps_skipped(message: &str) {

@@ -99,6 +99,25 @@ pub fn run_captured(mut command: Command) -> Result<(bool, String), String> {
     Ok((output.status.success(), text))
 }
 
+/// Runs a command with its output captured, not echoed (for a job running alongside others, whose
+/// log is printed when it ends): the command line and what it printed are appended to `log`.
+pub fn run_logged(mut command: Command, log: &mut String) -> Result<(), String> {
+    let line = describe(&command);
+    log.push_str("$ ");
+    log.push_str(&line);
+    log.push('\n');
+    let output = command
+        .output()
+        .map_err(|e| format!("could not start {line}: {e}"))?;
+    log.push_str(&String::from_utf8_lossy(&output.stdout));
+    log.push_str(&String::from_utf8_lossy(&output.stderr));
+    if output.status.success() {
+        Ok(())
+    } else {
+        Err(format!("{line} failed ({})", output.status))
+    }
+}
+
 /// Standard output of `program args…` (with the pinned tools on `PATH`) if it runs and succeeds.
 pub fn output(program: &str, args: &[&str]) -> Option<String> {
     let out = cmd(program).args(args).output().ok()?;

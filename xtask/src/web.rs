@@ -2,7 +2,10 @@
 //!
 //! 1. `cargo rustc -p rbot_app --lib --target wasm32-unknown-unknown --crate-type cdylib [--release]`
 //!    — building the library as a cdylib *only* lets the release profile's LTO apply (cargo drops
-//!    LTO for a crate that is both `cdylib` and `rlib`).
+//!    LTO for a crate that is both `cdylib` and `rlib`). It builds in its own target folder,
+//!    `target/web` ([`web_target_dir`]): nothing else builds for wasm in release, so nothing is lost,
+//!    and the test command can run it alongside the native steps without waiting on their cargo
+//!    lock.
 //! 2. `wasm-bindgen --target web --no-typescript` into `site/pkg/`.
 //! 3. `index.html` and `web/` copied next to it.
 //!
@@ -62,9 +65,38 @@ fn clean_output_dir(out: &std::path::Path) -> Result<(), String> {
     std::fs::remove_dir_all(out).map_err(|e| format!("clean {}: {e}", out.display()))
 }
 
-/// Builds the site into `out`.
+/// The web build's own cargo target folder, `target/web`.
+pub fn web_target_dir() -> PathBuf {
+    util::target_dir().join("web")
+}
+
+/// Builds the site into `out`, streaming the tools' output.
 pub fn build(profile: Profile, out: &std::path::Path) -> Result<(), String> {
+    let done = build_with(profile, out, &mut |c| exec(c))?;
+    println!("{done}");
+    Ok(())
+}
+
+/// Builds the site into `out` with the tools' output captured into `log` instead (for a build that
+/// runs alongside other steps).
+pub fn build_logged(
+    profile: Profile,
+    out: &std::path::Path,
+    log: &mut String,
+) -> Result<(), String> {
+    let done = build_with(profile, out, &mut |c| util::run_logged(c, log))?;
+    log.push_str(&done);
+    log.push('\n');
+    Ok(())
+}
+
+fn build_with(
+    profile: Profile,
+    out: &std::path::Path,
+    run: &mut dyn FnMut(std::process::Command) -> Result<(), String>,
+) -> Result<String, String> {
     let mut c = cargo();
+    c.env("CARGO_TARGET_DIR", web_target_dir());
     c.args([
         "rustc",
         "-p",
@@ -78,13 +110,13 @@ pub fn build(profile: Profile, out: &std::path::Path) -> Result<(), String> {
     if profile == Profile::Release {
         c.arg("--release");
     }
-    exec(c)?;
+    run(c)?;
     let dir = if profile == Profile::Release {
         "release"
     } else {
         "debug"
     };
-    let wasm = util::target_dir()
+    let wasm = web_target_dir()
         .join("wasm32-unknown-unknown")
         .join(dir)
         .join("rbot_app.wasm");
@@ -100,17 +132,16 @@ pub fn build(profile: Profile, out: &std::path::Path) -> Result<(), String> {
         // Function names are only for stack traces (1 MB raw, ~0.3 MB gzipped); panic messages stay.
         c.arg("--remove-name-section");
     }
-    exec(c)?;
+    run(c)?;
 
     let root = util::root();
     std::fs::copy(root.join("index.html"), out.join("index.html"))
         .map_err(|e| format!("copy index.html: {e}"))?;
     util::copy_dir(&root.join("web"), &out.join("web"))?;
     let size = std::fs::metadata(wasm_path(out)).map_or(0, |m| m.len());
-    println!(
+    Ok(format!(
         "build-web: {} ({:.2} MB of wasm)",
         out.display(),
         size as f64 / 1e6
-    );
-    Ok(())
+    ))
 }
