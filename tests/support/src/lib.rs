@@ -16,7 +16,7 @@
 //! [`is_lavapipe`], [`lavapipe_setup`] and [`lavapipe_renderer`] (the adapter rule), [`harness_builder`],
 //! [`drag`], [`WIDE`], [`NARROW`].
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use egui_kittest::{Harness, HarnessBuilder};
 use egui_wgpu::wgpu;
@@ -59,13 +59,38 @@ pub fn lavapipe_setup() -> egui_wgpu::WgpuSetup {
     egui_wgpu::WgpuSetup::CreateNew(setup)
 }
 
-/// A wgpu renderer for snapshots: lavapipe, egui's predictable settings, and rbot's 3D viewport
-/// installed (as the app does at start-up).
+/// The one lavapipe device of a test binary, created on first use. Creating a Vulkan instance,
+/// adapter and device costs about 65 ms, and most harnesses are built to read AccessKit values, not
+/// to render; sharing one device (wgpu's device and queue are thread-safe) makes a harness cost what
+/// its own egui renderer costs. Every harness still gets its own renderer, so textures never mix.
+fn shared_lavapipe() -> &'static egui_wgpu::WgpuSetupExisting {
+    static DEVICE: OnceLock<egui_wgpu::WgpuSetupExisting> = OnceLock::new();
+    DEVICE.get_or_init(|| {
+        let first = egui_kittest::wgpu::create_render_state(
+            lavapipe_setup(),
+            egui_wgpu::RendererOptions::PREDICTABLE,
+        );
+        egui_wgpu::WgpuSetupExisting {
+            instance: first.instance,
+            adapter: first.adapter,
+            device: first.device,
+            queue: first.queue,
+        }
+    })
+}
+
+/// A wgpu renderer for snapshots: lavapipe (the binary's shared device), egui's predictable
+/// settings, and rbot's 3D viewport installed (as the app does at start-up).
 pub fn lavapipe_renderer() -> egui_kittest::wgpu::WgpuTestRenderer {
-    let render_state = egui_kittest::wgpu::create_render_state(
-        lavapipe_setup(),
-        egui_wgpu::RendererOptions::PREDICTABLE,
-    );
+    let shared = shared_lavapipe();
+    let setup = egui_wgpu::WgpuSetup::Existing(egui_wgpu::WgpuSetupExisting {
+        instance: shared.instance.clone(),
+        adapter: shared.adapter.clone(),
+        device: shared.device.clone(),
+        queue: shared.queue.clone(),
+    });
+    let render_state =
+        egui_kittest::wgpu::create_render_state(setup, egui_wgpu::RendererOptions::PREDICTABLE);
     rbot_scene::view3d::install(&render_state);
     egui_kittest::wgpu::WgpuTestRenderer::from_render_state(render_state)
 }
