@@ -62,7 +62,7 @@ test("a lesson opens by URL and dragging a joint slider changes the picture and 
   const y = box.y + slider.y + slider.h / 2;
   await page.mouse.move(box.x + slider.x + slider.w * 0.5, y);
   await page.mouse.down();
-  await page.mouse.move(box.x + slider.x + slider.w * 0.15, y, { steps: 12 });
+  await page.mouse.move(box.x + slider.x + slider.w * 0.15, y, { steps: 4 });
   await page.mouse.up();
 
   // Wait until the view has settled: two reads in a row agree and the address bar has caught up.
@@ -233,7 +233,7 @@ for (const lesson of RIGID_BODY_LESSONS) {
     const y0 = box.y + view.y + view.h * 0.2;
     await page.mouse.move(x0, y0);
     await page.mouse.down();
-    await page.mouse.move(x0 + view.w * 0.3, y0 + 20, { steps: 12 });
+    await page.mouse.move(x0 + view.w * 0.3, y0 + 20, { steps: 4 });
     await page.mouse.up();
     let cam;
     for (let i = 0; i < 50 && !cam; i++) {
@@ -296,7 +296,7 @@ test("forward_kinematics: dragging a joint slider moves the robot, and a URDF fi
   const y = box.y + slider.y + slider.h / 2;
   await page.mouse.move(box.x + slider.x + slider.w * 0.58, y);
   await page.mouse.down();
-  await page.mouse.move(box.x + slider.x + slider.w * 0.2, y, { steps: 12 });
+  await page.mouse.move(box.x + slider.x + slider.w * 0.2, y, { steps: 4 });
   await page.mouse.up();
   let q;
   for (let i = 0; i < 60 && !q; i++) {
