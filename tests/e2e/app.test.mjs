@@ -3,6 +3,8 @@
 // with the mouse changes the picture, the shown value and the address bar, widgets mount in a course
 // page and in an iframe, bad URLs are reported in the UI, a panic shows the error overlay, every
 // chapter-3 lesson's 3D view draws and orbits, and the graph search runs to its plan.
+// Every wait polls for about 20 s before it fails: `cargo xtask test` runs these tests alongside its
+// native steps, so on a 2-core machine the page may draw only a few frames a second.
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
 import { startServer } from "./server.mjs";
@@ -69,7 +71,7 @@ test("a lesson opens by URL and dragging a joint slider changes the picture and 
   let changed;
   let moved;
   let previous;
-  for (let i = 0; i < 60; i++) {
+  for (let i = 0; i < 200; i++) {
     changed = await widgets();
     moved = findWidget(changed, "Slider", "θ2").numeric;
     const q = new URL(page.url()).searchParams.get("q")?.split(",").map(Number);
@@ -236,7 +238,7 @@ for (const lesson of RIGID_BODY_LESSONS) {
     await page.mouse.move(x0 + view.w * 0.3, y0 + 20, { steps: 4 });
     await page.mouse.up();
     let cam;
-    for (let i = 0; i < 50 && !cam; i++) {
+    for (let i = 0; i < 200 && !cam; i++) {
       cam = new URL(page.url()).searchParams.get("cam");
       if (!cam) await new Promise((ok) => setTimeout(ok, 100));
     }
@@ -262,7 +264,7 @@ test("graph_search: running the search to the end in the browser draws the plan 
   const box = await canvas.boundingBox();
   await page.mouse.click(box.x + button.x + button.w / 2, box.y + button.y + button.h / 2);
   let cost;
-  for (let i = 0; i < 50; i++) {
+  for (let i = 0; i < 200; i++) {
     cost = findWidget(await widgets(), "Label", "path cost").value;
     if (cost !== "–") break;
     await new Promise((ok) => setTimeout(ok, 100));
@@ -299,7 +301,7 @@ test("forward_kinematics: dragging a joint slider moves the robot, and a URDF fi
   await page.mouse.move(box.x + slider.x + slider.w * 0.2, y, { steps: 4 });
   await page.mouse.up();
   let q;
-  for (let i = 0; i < 60 && !q; i++) {
+  for (let i = 0; i < 200 && !q; i++) {
     q = new URL(page.url()).searchParams.get("q");
     if (!q) await new Promise((ok) => setTimeout(ok, 100));
   }
@@ -316,7 +318,7 @@ test("forward_kinematics: dragging a joint slider moves the robot, and a URDF fi
   // The section opens with an animation: wait until the button is there and has stopped moving.
   let openButton;
   let previousY;
-  for (let i = 0; i < 50; i++) {
+  for (let i = 0; i < 140; i++) {
     openButton = (await widgets()).find((w) => w.role === "Button" && w.label === "Open a URDF file…");
     if (openButton && openButton.y === previousY) break;
     previousY = openButton?.y;
@@ -335,7 +337,7 @@ test("forward_kinematics: dragging a joint slider moves the robot, and a URDF fi
   const chooser = await chooserOpened;
   await chooser.setFiles(new URL("../../assets/robots/stanford.urdf", import.meta.url).pathname);
   let loaded;
-  for (let i = 0; i < 60 && !loaded; i++) {
+  for (let i = 0; i < 200 && !loaded; i++) {
     loaded = (await widgets()).find((w) => w.role === "Label" && (w.value ?? "").startsWith("Loaded "));
     if (!loaded) await new Promise((ok) => setTimeout(ok, 100));
   }

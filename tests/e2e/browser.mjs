@@ -100,7 +100,7 @@ export async function inspect(page, handleExpr = "window.rbotHandle") {
   await page.mouse.move(5, 5);
   await page.mouse.move(6, 6);
   return async () => {
-    for (let i = 0; i < 100; i++) {
+    for (let i = 0; i < 200; i++) {
       const list = JSON.parse(await page.evaluate((expr) => eval(expr).widgets(), handleExpr));
       if (list.length > 0) return list;
       await page.mouse.move(5 + (i % 2), 5);

@@ -9,11 +9,13 @@
 //!    browser test module passed tests),
 //! 6. the release web build, then the browser end-to-end tests (playwright-core + Chromium).
 //!
-//! The release web build (6) starts right after the set-up and runs alongside steps 2–5, in its own
-//! target folder (`target/web`) so that it never waits for their cargo lock: its long
-//! single-threaded end (fat LTO of the whole app into one wasm) then uses the core the other steps
-//! leave idle. Its output is printed, and its step recorded, when the end-to-end tests need it. Each
-//! step's time is its own wall-clock time; the total is the wall-clock time of the whole command.
+//! Step 6 is the longest chain of the run, so it starts right after the set-up on its own thread and
+//! runs alongside steps 2–5: the release build in its own target folder (`target/web`, so it never
+//! waits for their cargo lock; its long single-threaded end, fat LTO of the whole app into one wasm,
+//! uses the core they leave idle), then the end-to-end tests as soon as the build is there. The
+//! steps 2–5 run at a lower priority (nice 10, [`yield_to_web_build`]), so the chain gets a core
+//! whenever it wants one. Its output is printed, and its steps recorded, after step 5. Each step's
+//! time is its own wall-clock time; the total is the wall-clock time of the whole command.
 
 use std::os::unix::fs::PermissionsExt as _;
 use std::process::Command;
@@ -106,16 +108,14 @@ pub fn run(args: &[String]) -> Result<(), String> {
         return r.summary(started);
     }
     let site = web::default_site_dir();
-    let web_site = site.clone();
     println!(
-        "\n==== web build (release) started alongside the next steps; its log follows later ===="
+        "\n==== web build (release), then the browser end-to-end tests: started alongside the next steps; their log follows later ===="
     );
-    let web_job = std::thread::spawn(move || {
-        let mut log = String::new();
-        let (result, secs) =
-            timed(|| web::build_logged(web::Profile::Release, &web_site, &mut log));
-        (result, secs, log)
-    });
+    let web_job = {
+        let site = site.clone();
+        std::thread::spawn(move || web_chain(&site))
+    };
+    yield_to_web_build();
     static_checks(&mut r);
     r.step(
         "native tests (unit, property, doc, kittest snapshots)",
@@ -132,16 +132,17 @@ pub fn run(args: &[String]) -> Result<(), String> {
         "rbot_core in Chromium (wasm-pack test --headless --chrome)",
         &mut browser_unit_tests,
     );
-    println!("\n==== web build (release; ran alongside the steps above) ====");
-    let (result, secs, log) = web_job.join().unwrap_or_else(|_| {
-        (
-            Err("the web build thread panicked".to_owned()),
-            0.0,
-            String::new(),
-        )
+    println!(
+        "\n==== web build (release), then the browser end-to-end tests (ran alongside the steps above) ===="
+    );
+    let chain = web_job.join().unwrap_or_else(|_| WebChain {
+        build: (Err("the web build thread panicked".to_owned()), 0.0),
+        end_to_end: None,
+        log: String::new(),
     });
-    print!("{log}");
-    let built = r.record(
+    print!("{}", chain.log);
+    let (result, secs) = chain.build;
+    r.record(
         "web build (release, alongside the steps above)",
         result.map(|()| {
             let bytes = std::fs::metadata(web::wasm_path(&site)).map_or(0, |m| m.len());
@@ -149,15 +150,31 @@ pub fn run(args: &[String]) -> Result<(), String> {
         }),
         secs,
     );
-    if built {
-        r.step(
-            "browser end-to-end (playwright-core + Chromium)",
-            &mut || end_to_end(&site),
-        );
-    } else {
-        steps_skipped("browser end-to-end: skipped because the web build failed");
+    match chain.end_to_end {
+        Some((result, secs)) => {
+            r.record(
+                "browser end-to-end (playwright-core + Chromium, after the web build)",
+                result,
+                secs,
+            );
+        }
+        None => steps_skipped("browser end-to-end: skipped because the web build failed"),
     }
     r.summary(started)
+}
+
+/// Lowers the priority (nice 10) of this thread, and so of every command it starts from now on, so
+/// that the web chain's thread — started before, the longest chain of the run (release build, then
+/// the end-to-end tests) — gets a core whenever it wants one, and the other steps fill the rest. On Linux a nice value belongs to one thread (the main thread's id is the process id),
+/// so the web build keeps its normal priority. Best effort: without `renice` nothing changes but the
+/// order in which the two cores are shared.
+fn yield_to_web_build() {
+    let pid = std::process::id().to_string();
+    let _ = Command::new("renice")
+        .args(["-n", "10", "-p", &pid])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status();
 }
 
 /// Steps 2: formatting, the layering check and clippy, native and for the browser.
@@ -328,7 +345,31 @@ fn browser_unit_tests() -> Result<String, String> {
     ))
 }
 
-fn end_to_end(site: &std::path::Path) -> Result<String, String> {
+/// What the web build's thread did: the release build, then (if it passed) the end-to-end tests,
+/// each with its result and time, and everything they printed.
+struct WebChain {
+    build: (Result<(), String>, f64),
+    end_to_end: Option<(Result<String, String>, f64)>,
+    log: String,
+}
+
+/// The longest chain of the run, on its own thread: the release web build (its own target folder,
+/// so it never waits on the other steps' cargo lock), then the browser end-to-end tests on it.
+fn web_chain(site: &std::path::Path) -> WebChain {
+    let mut log = String::new();
+    let build = timed(|| web::build_logged(web::Profile::Release, site, &mut log));
+    let end_to_end = build.0.is_ok().then(|| {
+        log.push_str("\n---- browser end-to-end (playwright-core + Chromium) ----\n");
+        timed(|| end_to_end(site, &mut log))
+    });
+    WebChain {
+        build,
+        end_to_end,
+        log,
+    }
+}
+
+fn end_to_end(site: &std::path::Path, log: &mut String) -> Result<String, String> {
     let artefacts = artefacts_dir();
     std::fs::create_dir_all(&artefacts).map_err(|e| e.to_string())?;
     let mut c = Command::new("node");
@@ -338,13 +379,14 @@ fn end_to_end(site: &std::path::Path) -> Result<String, String> {
         .env("ARTIFACTS_DIR", &artefacts)
         .env("CHROMIUM", CHROMIUM)
         .args(["--test", "--test-reporter=spec", "--test-concurrency=1"]);
-    let (ok, out) = run_captured(c)?;
-    let passed = out
+    let start = log.len();
+    let ran = util::run_logged(c, log);
+    let passed = log[start..]
         .lines()
         .find_map(|l| l.trim().strip_prefix("ℹ pass "))
         .and_then(|n| n.trim().parse::<usize>().ok())
         .unwrap_or(0);
-    if !ok {
+    if ran.is_err() {
         return Err(format!("end-to-end tests failed ({passed} passed)"));
     }
     if passed == 0 {
