@@ -4,14 +4,6 @@
 //! solutions), the elbow manipulator's round trip and solution count, and Newton–Raphson / damped
 //! least squares on the UR5. Runs natively and in the browser.
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
 #![allow(
     clippy::float_cmp,
     reason = "exact values on the boundary are the contract under test"

@@ -3,15 +3,6 @@
 //! warnings the graph shows; bad mechanisms rejected with the right error; seeded random mechanisms
 //! valid and consistent. Run natively and in the browser.
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
-
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 

@@ -2,14 +2,6 @@
 //! connectivities around corners, costs with weights, unreachable goals, graphs, mazes. Run natively
 //! and in the browser.
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
 #![allow(
     clippy::float_cmp,
     reason = "integer-valued path costs are exact in f64"

@@ -1,14 +1,6 @@
 //! Known values of the rigid-body modules, derived by hand or taken from the examples in the Modern
 //! Robotics library's documentation (quoted to 8 digits there), run natively and in the browser.
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
 #![allow(
     clippy::float_cmp,
     reason = "exact zeros and identities are the contract under test"

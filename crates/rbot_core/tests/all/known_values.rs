@@ -1,13 +1,5 @@
 //! Known values derived by hand (derivations in the comments), run natively and in the browser.
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
 #![allow(
     clippy::float_cmp,
     reason = "exact zeros and infinities at singularities are the contract under test"

@@ -3,6 +3,15 @@
 //! Known values derived by hand and seeded samples run natively and in Chromium (`wasm-pack test`);
 //! the proptest modules are native only. Shared checks are in `common`.
 
+#![cfg_attr(
+    target_arch = "wasm32",
+    allow(
+        clippy::unwrap_used,
+        clippy::missing_assert_message,
+        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
+    )
+)]
+
 #[cfg(target_arch = "wasm32")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 

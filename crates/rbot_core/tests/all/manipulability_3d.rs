@@ -1,14 +1,6 @@
 //! Known values of the spatial manipulability: ellipsoids from the SVD of the 3 × n blocks, the UR5's
 //! singular configurations, meshes and resolved-rate control. Run natively and in the browser.
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
 #![allow(
     clippy::float_cmp,
     reason = "exact zeros and infinities at singularities are the contract under test"

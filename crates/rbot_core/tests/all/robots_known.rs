@@ -4,14 +4,6 @@
 //! Example 4.5, the Panda against its Denavit–Hartenberg chain, every preset's URDF file against the
 //! preset, the URDF rules, and malformed files that must give a named error.
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
 #![allow(
     clippy::float_cmp,
     reason = "exact zeros and copies of constants are the contract under test"

@@ -1,15 +1,6 @@
 //! The inverse-kinematics checks of `common::ik` on seeded samples: runs natively and, through
 //! `wasm-pack test --headless --chrome`, in a real browser (where proptest is not used).
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
-
 use crate::common;
 
 #[cfg(target_arch = "wasm32")]
@@ -24,21 +15,8 @@ use rbot_core::robot::presets;
 
 const SAMPLES: usize = 300;
 
-fn for_samples(seed: u64, mut check: impl FnMut(&mut SplitMix64) -> Result<(), String>) {
-    for_n_samples(seed, SAMPLES, &mut check);
-}
-
-fn for_n_samples(
-    seed: u64,
-    n: usize,
-    check: &mut impl FnMut(&mut SplitMix64) -> Result<(), String>,
-) {
-    let mut rng = SplitMix64::new(seed);
-    for k in 0..n {
-        if let Err(e) = check(&mut rng) {
-            panic!("sample {k} (seed {seed}): {e}");
-        }
-    }
+fn for_samples(seed: u64, check: impl FnMut(&mut SplitMix64) -> Result<(), String>) {
+    common::for_samples(seed, SAMPLES, check);
 }
 
 #[test]
@@ -87,7 +65,7 @@ fn subproblem3_round_trip() {
 fn elbow_round_trip() {
     let robots = [presets::elbow(), ik::skewed_elbow()];
     for (i, robot) in robots.iter().enumerate() {
-        for_n_samples(205 + i as u64, 100, &mut |rng| {
+        common::for_samples(205 + i as u64, 100, |rng| {
             let theta = ik::random_configuration(rng, robot);
             ik::elbow_round_trip(robot, &theta, 1e-9).map(|_| ())
         });
@@ -97,7 +75,7 @@ fn elbow_round_trip() {
 #[test]
 fn ur5_numerical_round_trip() {
     let robot = presets::ur5();
-    for_n_samples(207, 20, &mut |rng| {
+    common::for_samples(207, 20, |rng| {
         let theta = ik::random_configuration(rng, &robot);
         let offset = DVector::from_iterator(6, (0..6).map(|_| rng.uniform(-0.1, 0.1)));
         ik::numerical_round_trip(&robot, &theta, &offset)

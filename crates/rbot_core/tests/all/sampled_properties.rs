@@ -1,14 +1,6 @@
 //! The property checks of `common` on seeded random arms: runs natively and, through
 //! `wasm-pack test --headless --chrome`, in a real browser (where proptest is not used).
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
 #![allow(
     clippy::float_cmp,
     reason = "exact zeros and infinities at singularities are the contract under test"
@@ -24,13 +16,10 @@ use common::SplitMix64;
 const SAMPLES: usize = 500;
 
 fn for_random_arms(seed: u64, check: impl Fn(&[f64], &[f64]) -> Result<(), String>) {
-    let mut rng = SplitMix64::new(seed);
-    for k in 0..SAMPLES {
+    common::for_samples(seed, SAMPLES, |rng| {
         let (lengths, q) = rng.arm();
-        if let Err(e) = check(&lengths, &q) {
-            panic!("sample {k} (seed {seed}): {e}");
-        }
-    }
+        check(&lengths, &q)
+    });
 }
 
 #[test]

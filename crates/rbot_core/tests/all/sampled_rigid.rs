@@ -1,15 +1,6 @@
 //! The rigid-body checks of `common::rigid` on seeded samples: runs natively and, through
 //! `wasm-pack test --headless --chrome`, in a real browser (where proptest is not used).
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
-
 use crate::common;
 
 #[cfg(target_arch = "wasm32")]
@@ -21,13 +12,8 @@ use nalgebra::Matrix3;
 
 const SAMPLES: usize = 500;
 
-fn for_samples(seed: u64, mut check: impl FnMut(&mut SplitMix64) -> Result<(), String>) {
-    let mut rng = SplitMix64::new(seed);
-    for k in 0..SAMPLES {
-        if let Err(e) = check(&mut rng) {
-            panic!("sample {k} (seed {seed}): {e}");
-        }
-    }
+fn for_samples(seed: u64, check: impl FnMut(&mut SplitMix64) -> Result<(), String>) {
+    common::for_samples(seed, SAMPLES, check);
 }
 
 #[test]

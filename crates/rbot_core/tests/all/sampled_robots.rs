@@ -2,15 +2,6 @@
 //! configurations): runs natively and, through `wasm-pack test --headless --chrome`, in a real
 //! browser (where proptest is not used).
 
-#![cfg_attr(
-    target_arch = "wasm32",
-    allow(
-        clippy::unwrap_used,
-        clippy::missing_assert_message,
-        reason = "clippy does not see wasm_bindgen_test functions as tests, where these are allowed"
-    )
-)]
-
 use crate::common;
 
 #[cfg(target_arch = "wasm32")]
@@ -24,15 +15,12 @@ use rbot_core::robot::Robot;
 const SAMPLES: usize = 300;
 
 fn for_samples(seed: u64, check: impl Fn(&Robot, &DVector<f64>) -> Result<(), String>) {
-    let mut rng = SplitMix64::new(seed);
-    for k in 0..SAMPLES {
+    common::for_samples(seed, SAMPLES, |rng| {
         let preset = rng.preset();
         let robot = preset.robot();
         let theta = rng.configuration(&robot);
-        if let Err(e) = check(&robot, &theta) {
-            panic!("sample {k} (seed {seed}, {}): {e}", preset.id());
-        }
-    }
+        check(&robot, &theta).map_err(|e| format!("{}: {e}", preset.id()))
+    });
 }
 
 #[test]

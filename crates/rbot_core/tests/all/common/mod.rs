@@ -26,6 +26,21 @@ use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rbot_core::kinematics::{planar_fk, planar_jacobian, planar_joint_positions};
 use rbot_core::manipulability::{analyze, yoshikawa};
 
+/// Runs `check` on `n` samples drawn from one generator seeded with `seed`; the first failure panics
+/// with the sample's number and the seed, so that it can be replayed.
+pub fn for_samples(
+    seed: u64,
+    n: usize,
+    mut check: impl FnMut(&mut SplitMix64) -> Result<(), String>,
+) {
+    let mut rng = SplitMix64::new(seed);
+    for k in 0..n {
+        if let Err(e) = check(&mut rng) {
+            panic!("sample {k} (seed {seed}): {e}");
+        }
+    }
+}
+
 /// A small deterministic generator (SplitMix64), so the browser run needs no entropy source.
 pub struct SplitMix64(u64);
 
