@@ -282,6 +282,7 @@ fn count_passed(output: &str) -> usize {
 /// rigid-body, planning, robot (presets, URDF), inverse-kinematics, mobility and spatial
 /// manipulability checks. The proptest modules are native only and empty on wasm.
 const BROWSER_MODULES: &[&str] = &[
+    "dynamics_known",
     "ik_known",
     "known_mobility",
     "known_planning",
@@ -289,6 +290,7 @@ const BROWSER_MODULES: &[&str] = &[
     "known_values",
     "manipulability_3d",
     "robots_known",
+    "sampled_dynamics",
     "sampled_ik",
     "sampled_planning",
     "sampled_properties",

@@ -30,8 +30,8 @@
 //!   magnitude, Plücker axis, unit screws, screw motions, the reciprocal product.
 //! - [`velocity`]: spatial and body angular velocities and twists, `V_s = Ad_T V_b`, velocities of
 //!   points, motion under a constant twist.
-//! - [`mr`]: the Modern Robotics library's chapter-3 functions under their book names (as doc
-//!   aliases), as thin wrappers over the modules above.
+//! - [`mr`]: the Modern Robotics library's functions (rigid-body motion, kinematics, dynamics,
+//!   trajectories) under their book names (as doc aliases), as thin wrappers over the modules here.
 //! - [`robot`]: serial chains — joints, space and body screw axes, the home pose `M`, limits, link
 //!   frames and shapes to draw.
 //! - [`kinematics`]: forward kinematics (space and body product of exponentials, every link frame) and
@@ -43,6 +43,10 @@
 //!   force ellipsoids.
 //! - [`mobility`]: the Grübler–Kutzbach mobility criterion `M = d(N − 1 − J) + Σfᵢ` on body–joint
 //!   graphs (loops, idle freedoms, redundant constraints), lower-pair table, presets, random exercises.
+//! - [`dynamics`]: rigid-body dynamics of open chains on the book's `(mlist, glist, slist)` — inverse
+//!   dynamics by recursive Newton–Euler, the mass matrix by composite rigid bodies and as `Σ JᵀGJ`,
+//!   forward dynamics by a Cholesky solve and by the articulated-body algorithm, kinetic energy.
+//! - [`trajectory`]: cubic and quintic time scalings and straight-line joint trajectories.
 //! - [`errata`]: mistakes found in the course notes, each with a numerical check of the correction.
 //! - [`angles`]: wrapping and degree/radian helpers.
 //! - [`planning`]: discrete planning — the model `(X, U(x), f, x_I, X_G)`, the generic forward
@@ -54,6 +58,7 @@
 //!   every element that cannot be part of a serial chain (bounded to 5 MB and 64 movable joints).
 
 pub mod angles;
+pub mod dynamics;
 pub mod errata;
 pub mod ik;
 pub mod kinematics;
@@ -66,6 +71,7 @@ pub mod rotation;
 pub mod screw;
 pub mod se3;
 pub mod so3;
+pub mod trajectory;
 pub mod urdf;
 pub mod velocity;
 

@@ -1,4 +1,5 @@
-//! The rigid-body functions of the Modern Robotics library (Lynch & Park, chapter 3), with the
+//! The functions of the Modern Robotics library (Lynch & Park: rigid-body motion, chapter 3;
+//! kinematics, chapters 4–6; dynamics, chapter 8; trajectories, chapter 9), with the
 //! book's argument order and conventions (`[ω; v]` twists, exponential coordinates `Sθ`), in
 //! snake_case (`MatrixExp6` is [`matrix_exp6`]; the book's name is a doc alias, so searching the
 //! docs for it finds the function).
@@ -10,11 +11,17 @@
 //! - the logarithms return a true logarithm at `θ = π` (axis from the symmetric part) and use series
 //!   near `0`;
 //! - [`axis_ang3`] and [`axis_ang6`] of a zero vector return `(0, 0)` instead of dividing by zero;
-//! - [`distance_to_so3`] and [`distance_to_se3`] return `∞` where the book returns `1e9`.
+//! - [`distance_to_so3`] and [`distance_to_se3`] return `∞` where the book returns `1e9`;
+//! - the dynamics functions check their arguments: lists or vectors of the wrong size, non-finite
+//!   numbers, home frames that are not rigid transforms or (for [`forward_dynamics`]) a mass matrix
+//!   that is not positive definite give an **empty** vector or matrix, never `NaN`s or a panic; the
+//!   reason is the `Err` of the same computation in [`crate::dynamics::Chain`];
+//! - the time scalings hold their end values outside `[0, T]`.
 
-use nalgebra::{DVector, Matrix3, Matrix4, Matrix6, Matrix6xX, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6, Matrix6xX, Vector3, Vector6};
 
-use crate::{ik, kinematics, screw, se3, so3};
+use crate::dynamics::Chain;
+use crate::{ik, kinematics, screw, se3, so3, trajectory};
 
 /// `R⁻¹ = Rᵀ` for a rotation.
 #[doc(alias = "RotInv")]
@@ -282,6 +289,177 @@ pub fn ikin_space(
     ev: f64,
 ) -> (DVector<f64>, bool) {
     ikin(ik::ErrorFrame::Space, slist, m, t, thetalist0, eomg, ev)
+}
+
+/// `[ad_V]`, the 6 × 6 matrix of the Lie bracket with `V = [ω; v]`: `[[ [ω], 0 ], [ [v], [ω] ]]`
+/// ([`se3::small_adjoint`]).
+pub fn ad(v: &Vector6<f64>) -> Matrix6<f64> {
+    se3::small_adjoint(v)
+}
+
+/// Inverse dynamics `τ = M(θ) θ̈ + c(θ, θ̇) + g(θ) + Jᵀ(θ) F_tip` by recursive Newton–Euler
+/// ([`Chain::inverse_dynamics`], which states the recursion). `mlist` holds the n + 1 home frames
+/// `M_{i−1,i}`, `glist` the n spatial inertias `Gᵢ`, `slist` the space screws. An empty vector if
+/// any argument is rejected.
+///
+/// ```
+/// use nalgebra::{DVector, Matrix4, Matrix6, Matrix6xX, Vector3, Vector6};
+/// // A point mass m = 2 at the end of a massless rod of length 0.5 about the base z axis, gravity
+/// // along −y: τ = m L² θ̈ + m g L cos θ.
+/// let mlist = [
+///     Matrix4::new(1.0, 0.0, 0.0, 0.5, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0),
+///     Matrix4::identity(),
+/// ];
+/// let glist = [Matrix6::from_diagonal(&Vector6::new(0.0, 0.0, 0.0, 2.0, 2.0, 2.0))];
+/// let slist = Matrix6xX::from_column_slice(&[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+/// let (theta, ddtheta) = (0.3_f64, 1.5);
+/// let tau = rbot_core::mr::inverse_dynamics(
+///     &DVector::from_element(1, theta), &DVector::zeros(1), &DVector::from_element(1, ddtheta),
+///     &Vector3::new(0.0, -9.81, 0.0), &Vector6::zeros(), &mlist, &glist, &slist,
+/// );
+/// let expected = 2.0 * 0.25 * ddtheta + 2.0 * 9.81 * 0.5 * theta.cos();
+/// assert!((tau[0] - expected).abs() < 1e-12);
+/// ```
+#[doc(alias = "InverseDynamics")]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the book's signature, argument for argument"
+)]
+pub fn inverse_dynamics(
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+    ddthetalist: &DVector<f64>,
+    g: &Vector3<f64>,
+    ftip: &Vector6<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &Matrix6xX<f64>,
+) -> DVector<f64> {
+    Chain::new(mlist, glist, slist)
+        .and_then(|c| c.inverse_dynamics(thetalist, dthetalist, ddthetalist, g, ftip))
+        .unwrap_or_else(|_| DVector::zeros(0))
+}
+
+/// The mass matrix `M(θ)` (by the composite-rigid-body algorithm, [`Chain::mass_matrix`]; the book
+/// calls inverse dynamics n times). An empty matrix if any argument is rejected.
+#[doc(alias = "MassMatrix")]
+pub fn mass_matrix(
+    thetalist: &DVector<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &Matrix6xX<f64>,
+) -> DMatrix<f64> {
+    Chain::new(mlist, glist, slist)
+        .and_then(|c| c.mass_matrix(thetalist))
+        .unwrap_or_else(|_| DMatrix::zeros(0, 0))
+}
+
+/// The Coriolis and centripetal torques `c(θ, θ̇)`: inverse dynamics with `θ̈ = 0`, `g = 0`,
+/// `F_tip = 0`. An empty vector if any argument is rejected.
+#[doc(alias = "VelQuadraticForces")]
+pub fn vel_quadratic_forces(
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &Matrix6xX<f64>,
+) -> DVector<f64> {
+    Chain::new(mlist, glist, slist)
+        .and_then(|c| c.vel_quadratic_forces(thetalist, dthetalist))
+        .unwrap_or_else(|_| DVector::zeros(0))
+}
+
+/// The gravity torques `g(θ)`: inverse dynamics at rest with no tip wrench. An empty vector if any
+/// argument is rejected.
+#[doc(alias = "GravityForces")]
+pub fn gravity_forces(
+    thetalist: &DVector<f64>,
+    g: &Vector3<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &Matrix6xX<f64>,
+) -> DVector<f64> {
+    Chain::new(mlist, glist, slist)
+        .and_then(|c| c.gravity_forces(thetalist, g))
+        .unwrap_or_else(|_| DVector::zeros(0))
+}
+
+/// The joint torques `Jᵀ(θ) F_tip` that balance the tip wrench, at rest and without gravity. An
+/// empty vector if any argument is rejected.
+#[doc(alias = "EndEffectorForces")]
+pub fn end_effector_forces(
+    thetalist: &DVector<f64>,
+    ftip: &Vector6<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &Matrix6xX<f64>,
+) -> DVector<f64> {
+    Chain::new(mlist, glist, slist)
+        .and_then(|c| c.end_effector_forces(thetalist, ftip))
+        .unwrap_or_else(|_| DVector::zeros(0))
+}
+
+/// Forward dynamics `θ̈ = M(θ)⁻¹ (τ − c(θ, θ̇) − g(θ) − Jᵀ(θ) F_tip)` by a Cholesky solve
+/// ([`Chain::forward_dynamics`]). An empty vector if any argument is rejected or `M(θ)` is not
+/// positive definite.
+#[doc(alias = "ForwardDynamics")]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the book's signature, argument for argument"
+)]
+pub fn forward_dynamics(
+    thetalist: &DVector<f64>,
+    dthetalist: &DVector<f64>,
+    taulist: &DVector<f64>,
+    g: &Vector3<f64>,
+    ftip: &Vector6<f64>,
+    mlist: &[Matrix4<f64>],
+    glist: &[Matrix6<f64>],
+    slist: &Matrix6xX<f64>,
+) -> DVector<f64> {
+    Chain::new(mlist, glist, slist)
+        .and_then(|c| c.forward_dynamics(thetalist, dthetalist, taulist, g, ftip))
+        .unwrap_or_else(|_| DVector::zeros(0))
+}
+
+/// The cubic time scaling `s = 3 (t/T)² − 2 (t/T)³` ([`trajectory::cubic`]; held at 0 and 1
+/// outside `[0, T]`).
+///
+/// ```
+/// assert!((rbot_core::mr::cubic_time_scaling(2.0, 0.6) - 0.216).abs() < 1e-15);
+/// ```
+#[doc(alias = "CubicTimeScaling")]
+pub fn cubic_time_scaling(tf: f64, t: f64) -> f64 {
+    trajectory::cubic(tf, t)
+}
+
+/// The quintic time scaling `s = 10 (t/T)³ − 15 (t/T)⁴ + 6 (t/T)⁵` ([`trajectory::quintic`]).
+///
+/// ```
+/// assert!((rbot_core::mr::quintic_time_scaling(2.0, 0.6) - 0.16308).abs() < 1e-15);
+/// ```
+#[doc(alias = "QuinticTimeScaling")]
+pub fn quintic_time_scaling(tf: f64, t: f64) -> f64 {
+    trajectory::quintic(tf, t)
+}
+
+/// A straight-line joint trajectory of `n` rows from `start` to `end` over `tf`, timed by the cubic
+/// (`method = 3`) or, for any other value as in the book's code, the quintic scaling
+/// ([`trajectory::joint_trajectory`]).
+#[doc(alias = "JointTrajectory")]
+pub fn joint_trajectory(
+    start: &DVector<f64>,
+    end: &DVector<f64>,
+    tf: f64,
+    n: usize,
+    method: u8,
+) -> DMatrix<f64> {
+    let scaling = if method == 3 {
+        trajectory::Scaling::Cubic
+    } else {
+        trajectory::Scaling::Quintic
+    };
+    trajectory::joint_trajectory(start, end, tf, n, scaling)
 }
 
 /// The book's iteration limit of `IKinBody` and `IKinSpace`.

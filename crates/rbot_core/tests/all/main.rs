@@ -16,6 +16,8 @@
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
 mod common;
+mod dynamics_known;
+mod dynamics_properties;
 mod ik_known;
 mod ik_properties;
 mod known_mobility;
@@ -30,6 +32,7 @@ mod properties;
 mod rigid_properties;
 mod robot_properties;
 mod robots_known;
+mod sampled_dynamics;
 mod sampled_ik;
 mod sampled_planning;
 mod sampled_properties;

@@ -17,6 +17,7 @@
 )]
 
 pub mod arms;
+pub mod dynamics;
 pub mod ik;
 pub mod planning;
 pub mod rigid;

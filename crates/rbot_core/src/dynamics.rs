@@ -1,0 +1,487 @@
+//! Rigid-body dynamics of open chains (chapter 5 of the course notes; Lynch & Park, *Modern
+//! Robotics*, chapter 8), on the book's description of a chain:
+//!
+//! - `M_{i−1,i}` (`mlist`, n + 1 transforms): the pose of link frame `{i}` in `{i−1}` at the home
+//!   configuration, with `{0}` the base and `{n+1}` the end-effector frame;
+//! - `Gᵢ` (`glist`, n matrices): the 6 × 6 spatial inertia of link `i` in its own frame `{i}`, in
+//!   `[ω; v]` order, so the kinetic energy of link `i` is `½ Vᵢᵀ Gᵢ Vᵢ` for its body twist `Vᵢ`; for
+//!   a frame at the centre of mass, `Gᵢ = [[I_b, 0], [0, m 1]]`;
+//! - `Sᵢ` (`slist`, 6 × n): the joints' screw axes in the base frame at home.
+//!
+//! Twists are `[ω; v]` and wrenches `[m; f]` throughout; a tip wrench `F_tip` is the wrench the
+//! end effector applies to its surroundings, in `{n+1}`; gravity `g` is a vector in `{0}` (e.g.
+//! `(0, 0, −9.81)`).
+//!
+//! One [`Chain`] holds a validated chain and computes, each by its own algorithm:
+//! - inverse dynamics `τ = M(θ) θ̈ + c(θ, θ̇) + g(θ) + Jᵀ(θ) F_tip` by the recursive Newton–Euler
+//!   algorithm ([`Chain::inverse_dynamics`]);
+//! - the mass matrix `M(θ)` by the composite-rigid-body algorithm ([`Chain::mass_matrix`]) and,
+//!   independently, as `Σᵢ Jᵢᵀ Gᵢ Jᵢ` over the links' body Jacobians
+//!   ([`Chain::mass_matrix_from_jacobians`]);
+//! - forward dynamics `θ̈ = M⁻¹(τ − c − g − Jᵀ F_tip)` by a Cholesky solve
+//!   ([`Chain::forward_dynamics`]) and by the articulated-body algorithm in O(n)
+//!   ([`Chain::forward_dynamics_aba`]);
+//! - the kinetic energy `Σᵢ ½ Vᵢᵀ Gᵢ Vᵢ` from the links' twists ([`Chain::kinetic_energy`]), which
+//!   equals `½ θ̇ᵀ M(θ) θ̇`.
+//!
+//! Nothing here panics or returns `NaN` for bad input: wrong sizes and non-finite numbers are a
+//! [`DynamicsError`] that says which argument is wrong; a mass matrix that is not positive definite
+//! (a link with no mass about its joint) is an error of forward dynamics, not a division by zero.
+//! [`crate::mr`] has the book's functions (`InverseDynamics`, `MassMatrix`, …) on top of these.
+
+use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Matrix6xX, Vector3, Vector6};
+
+use crate::se3;
+
+/// The largest number of joints a [`Chain`] accepts (a bound on what a user or a file can ask for).
+pub const MAX_JOINTS: usize = 64;
+
+/// Why a chain, or an argument of one of its functions, was rejected.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum DynamicsError {
+    /// The screw list has no columns.
+    #[error("a chain needs at least one joint")]
+    NoJoints,
+    /// More joints than [`MAX_JOINTS`].
+    #[error("a chain may have at most {max} joints, got {got}")]
+    TooManyJoints {
+        /// The number of joints asked for.
+        got: usize,
+        /// The limit, [`MAX_JOINTS`].
+        max: usize,
+    },
+    /// An argument of the wrong size.
+    #[error("{what} has {got} entries, but this chain needs {expected}")]
+    Dimension {
+        /// Which argument (e.g. `"θ̇"`, `"glist"`).
+        what: &'static str,
+        /// Its size.
+        got: usize,
+        /// The size the chain needs.
+        expected: usize,
+    },
+    /// An argument with a `NaN` or an infinity in it.
+    #[error("{what} is not finite (entry {index} is NaN or infinite)")]
+    NotFinite {
+        /// Which argument.
+        what: &'static str,
+        /// The first non-finite entry (0-based; for lists of matrices, the matrix).
+        index: usize,
+    },
+    /// A home frame `M_{i−1,i}` that is not a rigid transform.
+    #[error("M_{{{index},{next}}} in mlist is not a rigid transform: {reason}", next = index + 1)]
+    NotTransform {
+        /// `i − 1` of `M_{i−1,i}`.
+        index: usize,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// `M(θ)` is not positive definite, so `θ̈` is not determined by the torques.
+    #[error(
+        "the mass matrix is not positive definite here (a link with no mass or inertia about its \
+         joint?), so the accelerations are not determined by the torques"
+    )]
+    SingularMassMatrix,
+}
+
+/// A validated open chain: its home frames, link inertias and joint screws, with the screw axes
+/// `Aᵢ = Ad_{M_{0,i}⁻¹} Sᵢ` of the joints in their own link frames computed once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chain {
+    /// `M_{i−1,i}⁻¹` for i = 1 … n + 1.
+    home_inv: Vec<Matrix4<f64>>,
+    /// `Gᵢ` for i = 1 … n.
+    inertias: Vec<Matrix6<f64>>,
+    /// `Aᵢ`, joint `i`'s screw in `{i}`.
+    axes: Vec<Vector6<f64>>,
+}
+
+impl Chain {
+    /// A chain from the book's lists: `mlist` (`M_{0,1}, …, M_{n,n+1}`), `glist` (`G₁ … Gₙ`) and
+    /// `slist` (`S₁ … Sₙ` as columns). Each `Aᵢ = Ad_{M_{0,i}⁻¹} Sᵢ` with
+    /// `M_{0,i} = M_{0,1} ⋯ M_{i−1,i}`.
+    ///
+    /// # Errors
+    /// No joints or more than [`MAX_JOINTS`], lists of the wrong length, non-finite entries, or a
+    /// home frame that is not a rigid transform.
+    pub fn new(
+        mlist: &[Matrix4<f64>],
+        glist: &[Matrix6<f64>],
+        slist: &Matrix6xX<f64>,
+    ) -> Result<Self, DynamicsError> {
+        let n = slist.ncols();
+        if n == 0 {
+            return Err(DynamicsError::NoJoints);
+        }
+        if n > MAX_JOINTS {
+            return Err(DynamicsError::TooManyJoints {
+                got: n,
+                max: MAX_JOINTS,
+            });
+        }
+        size("mlist", mlist.len(), n + 1)?;
+        size("glist", glist.len(), n)?;
+        finite_list(
+            "mlist",
+            mlist.iter().map(|m| m.iter().all(|x| x.is_finite())),
+        )?;
+        finite_list(
+            "glist",
+            glist.iter().map(|g| g.iter().all(|x| x.is_finite())),
+        )?;
+        finite_list(
+            "slist",
+            slist.column_iter().map(|s| s.iter().all(|x| x.is_finite())),
+        )?;
+        for (index, m) in mlist.iter().enumerate() {
+            se3::check_transform(m).map_err(|e| DynamicsError::NotTransform {
+                index,
+                reason: e.to_string(),
+            })?;
+        }
+        let mut home = Matrix4::identity();
+        let mut axes = Vec::with_capacity(n);
+        for (i, s) in slist.column_iter().enumerate() {
+            home *= mlist[i];
+            axes.push(se3::adjoint(&se3::inverse(&home)) * s);
+        }
+        Ok(Self {
+            home_inv: mlist.iter().map(se3::inverse).collect(),
+            inertias: glist.to_vec(),
+            axes,
+        })
+    }
+
+    /// The number of joints `n`.
+    pub fn dof(&self) -> usize {
+        self.axes.len()
+    }
+
+    /// Joint `i`'s screw axis `Aᵢ` in its link frame `{i}` (0-based `i`).
+    pub fn axis(&self, i: usize) -> Option<&Vector6<f64>> {
+        self.axes.get(i)
+    }
+
+    /// `T_{i,i−1} = e^{−[Aᵢ]θᵢ} M_{i−1,i}⁻¹` for i = 1 … n, then `T_{n+1,n} = M_{n,n+1}⁻¹`: each link
+    /// frame seen from the next one.
+    fn link_transforms(&self, theta: &DVector<f64>) -> Vec<Matrix4<f64>> {
+        let mut t: Vec<Matrix4<f64>> = self
+            .axes
+            .iter()
+            .zip(theta.iter())
+            .zip(&self.home_inv)
+            .map(|((a, &q), m_inv)| se3::exp(&(-a * q)) * m_inv)
+            .collect();
+        t.push(self.home_inv[self.dof()]);
+        t
+    }
+
+    fn joint_vector(&self, what: &'static str, v: &DVector<f64>) -> Result<(), DynamicsError> {
+        size(what, v.len(), self.dof())?;
+        finite(what, v.iter())
+    }
+
+    /// Inverse dynamics by the recursive Newton–Euler algorithm (MR eq. 8.50–8.54): the joint
+    /// forces and torques `τ` that produce `θ̈` at `(θ, θ̇)` under gravity `g` while the end effector
+    /// applies `F_tip`.
+    ///
+    /// Outward, with `V₀ = 0`, `V̇₀ = [0; −g]`:
+    /// `Vᵢ = Ad_{T_{i,i−1}} V_{i−1} + Aᵢ θ̇ᵢ`, `V̇ᵢ = Ad_{T_{i,i−1}} V̇_{i−1} + ad_{Vᵢ} Aᵢ θ̇ᵢ + Aᵢ θ̈ᵢ`;
+    /// inward, with `F_{n+1} = F_tip`:
+    /// `Fᵢ = Ad_{T_{i+1,i}}ᵀ F_{i+1} + Gᵢ V̇ᵢ − ad_{Vᵢ}ᵀ Gᵢ Vᵢ`, `τᵢ = Fᵢᵀ Aᵢ`.
+    ///
+    /// # Errors
+    /// Vectors of the wrong length or with non-finite entries.
+    pub fn inverse_dynamics(
+        &self,
+        theta: &DVector<f64>,
+        dtheta: &DVector<f64>,
+        ddtheta: &DVector<f64>,
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+    ) -> Result<DVector<f64>, DynamicsError> {
+        self.joint_vector("θ", theta)?;
+        self.joint_vector("θ̇", dtheta)?;
+        self.joint_vector("θ̈", ddtheta)?;
+        finite("g", g.iter())?;
+        finite("F_tip", ftip.iter())?;
+        let n = self.dof();
+        let t = self.link_transforms(theta);
+        let mut twists = Vec::with_capacity(n);
+        let mut accels = Vec::with_capacity(n);
+        let mut v = Vector6::zeros();
+        let mut vd = se3::stack(&Vector3::zeros(), &(-g));
+        for i in 0..n {
+            let x = se3::adjoint(&t[i]);
+            let a = &self.axes[i];
+            v = x * v + a * dtheta[i];
+            vd = x * vd + se3::small_adjoint(&v) * a * dtheta[i] + a * ddtheta[i];
+            twists.push(v);
+            accels.push(vd);
+        }
+        let mut tau = DVector::zeros(n);
+        let mut f = *ftip;
+        for i in (0..n).rev() {
+            let gi = &self.inertias[i];
+            f = se3::adjoint(&t[i + 1]).transpose() * f + gi * accels[i]
+                - se3::small_adjoint(&twists[i]).transpose() * (gi * twists[i]);
+            tau[i] = f.dot(&self.axes[i]);
+        }
+        Ok(tau)
+    }
+
+    /// The mass matrix `M(θ)` by the composite-rigid-body algorithm: the composite inertia of links
+    /// `i … n` in `{i}` is `Iᶜᵢ = Gᵢ + Ad_{T_{i+1,i}}ᵀ Iᶜ_{i+1} Ad_{T_{i+1,i}}`; then
+    /// `M_{ii} = Aᵢᵀ Iᶜᵢ Aᵢ` and, carrying the wrench `Fᵢ = Iᶜᵢ Aᵢ` inward,
+    /// `M_{ji} = M_{ij} = Aⱼᵀ Ad_{T_{i,j}}ᵀ Fᵢ` for `j < i`. Symmetric by construction.
+    ///
+    /// # Errors
+    /// `θ` of the wrong length or non-finite.
+    pub fn mass_matrix(&self, theta: &DVector<f64>) -> Result<DMatrix<f64>, DynamicsError> {
+        self.joint_vector("θ", theta)?;
+        let n = self.dof();
+        let t = self.link_transforms(theta);
+        let x: Vec<Matrix6<f64>> = t.iter().map(se3::adjoint).collect();
+        let mut composite = self.inertias.clone();
+        for i in (0..n - 1).rev() {
+            let outer = x[i + 1].transpose() * composite[i + 1] * x[i + 1];
+            composite[i] += outer;
+        }
+        let mut m = DMatrix::zeros(n, n);
+        for i in 0..n {
+            let mut f = composite[i] * self.axes[i];
+            m[(i, i)] = self.axes[i].dot(&f);
+            for j in (0..i).rev() {
+                f = x[j + 1].transpose() * f;
+                let mij = self.axes[j].dot(&f);
+                m[(i, j)] = mij;
+                m[(j, i)] = mij;
+            }
+        }
+        Ok(m)
+    }
+
+    /// The mass matrix as `M(θ) = Σᵢ Jᵢᵀ Gᵢ Jᵢ`, with `Jᵢ` the body Jacobian of link `i` in `{i}`
+    /// (column `j ≤ i` is `Ad_{T_{i,j}} Aⱼ`, columns `j > i` are zero): the kinetic energy
+    /// `Σ ½ Vᵢᵀ Gᵢ Vᵢ` written as `½ θ̇ᵀ M θ̇`. An independent check of [`Self::mass_matrix`].
+    ///
+    /// # Errors
+    /// `θ` of the wrong length or non-finite.
+    pub fn mass_matrix_from_jacobians(
+        &self,
+        theta: &DVector<f64>,
+    ) -> Result<DMatrix<f64>, DynamicsError> {
+        self.joint_vector("θ", theta)?;
+        let n = self.dof();
+        let t = self.link_transforms(theta);
+        let mut jac = Matrix6xX::zeros(n);
+        let mut m = DMatrix::zeros(n, n);
+        for (i, (t_i, (a, g))) in t
+            .iter()
+            .zip(self.axes.iter().zip(&self.inertias))
+            .enumerate()
+        {
+            jac = se3::adjoint(t_i) * jac;
+            jac.set_column(i, a);
+            m += jac.transpose() * g * &jac;
+        }
+        Ok(m)
+    }
+
+    /// The Coriolis and centripetal torques `c(θ, θ̇)` (MR's `VelQuadraticForces`): inverse dynamics
+    /// with `θ̈ = 0`, no gravity and no tip wrench.
+    ///
+    /// # Errors
+    /// As [`Self::inverse_dynamics`].
+    pub fn vel_quadratic_forces(
+        &self,
+        theta: &DVector<f64>,
+        dtheta: &DVector<f64>,
+    ) -> Result<DVector<f64>, DynamicsError> {
+        let zero = DVector::zeros(dtheta.len());
+        self.inverse_dynamics(theta, dtheta, &zero, &Vector3::zeros(), &Vector6::zeros())
+    }
+
+    /// The gravity torques `g(θ)`, the gradient of the potential energy (MR's `GravityForces`):
+    /// inverse dynamics at rest with no tip wrench.
+    ///
+    /// # Errors
+    /// As [`Self::inverse_dynamics`].
+    pub fn gravity_forces(
+        &self,
+        theta: &DVector<f64>,
+        g: &Vector3<f64>,
+    ) -> Result<DVector<f64>, DynamicsError> {
+        let zero = DVector::zeros(theta.len());
+        self.inverse_dynamics(theta, &zero, &zero, g, &Vector6::zeros())
+    }
+
+    /// The torques `Jᵀ(θ) F_tip` that hold the tip wrench at rest without gravity (MR's
+    /// `EndEffectorForces`).
+    ///
+    /// # Errors
+    /// As [`Self::inverse_dynamics`].
+    pub fn end_effector_forces(
+        &self,
+        theta: &DVector<f64>,
+        ftip: &Vector6<f64>,
+    ) -> Result<DVector<f64>, DynamicsError> {
+        let zero = DVector::zeros(theta.len());
+        self.inverse_dynamics(theta, &zero, &zero, &Vector3::zeros(), ftip)
+    }
+
+    /// Forward dynamics `θ̈ = M(θ)⁻¹ (τ − h)`, with `h = c(θ, θ̇) + g(θ) + Jᵀ F_tip` from
+    /// [`Self::inverse_dynamics`] at `θ̈ = 0`, `M` from [`Self::mass_matrix`] and a Cholesky solve.
+    ///
+    /// # Errors
+    /// As [`Self::inverse_dynamics`], and [`DynamicsError::SingularMassMatrix`] where `M(θ)` is not
+    /// positive definite.
+    pub fn forward_dynamics(
+        &self,
+        theta: &DVector<f64>,
+        dtheta: &DVector<f64>,
+        tau: &DVector<f64>,
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+    ) -> Result<DVector<f64>, DynamicsError> {
+        self.joint_vector("τ", tau)?;
+        let zero = DVector::zeros(self.dof());
+        let h = self.inverse_dynamics(theta, dtheta, &zero, g, ftip)?;
+        let m = self.mass_matrix(theta)?;
+        let cholesky = m.cholesky().ok_or(DynamicsError::SingularMassMatrix)?;
+        let ddtheta = cholesky.solve(&(tau - h));
+        if ddtheta.iter().all(|x| x.is_finite()) {
+            Ok(ddtheta)
+        } else {
+            Err(DynamicsError::SingularMassMatrix)
+        }
+    }
+
+    /// Forward dynamics by the articulated-body algorithm (Featherstone), O(n), in the book's
+    /// notation. Outward: `Vᵢ`, and the velocity-product acceleration `cᵢ = ad_{Vᵢ} Aᵢ θ̇ᵢ`. Inward,
+    /// from `Iᴬₙ = Gₙ`, `pᴬₙ = −ad_{Vₙ}ᵀ Gₙ Vₙ + Ad_{T_{n+1,n}}ᵀ F_tip`: `Uᵢ = Iᴬᵢ Aᵢ`,
+    /// `Dᵢ = Aᵢᵀ Uᵢ`, `uᵢ = τᵢ − Aᵢᵀ pᴬᵢ`, and the parent receives
+    /// `Ad_{T_{i,i−1}}ᵀ (Iᴬᵢ − Uᵢ Uᵢᵀ / Dᵢ) Ad_{T_{i,i−1}}` and
+    /// `Ad_{T_{i,i−1}}ᵀ (pᴬᵢ + Iᵃᵢ cᵢ + Uᵢ uᵢ / Dᵢ)`. Outward again from `V̇₀ = [0; −g]`:
+    /// `a = Ad_{T_{i,i−1}} V̇_{i−1} + cᵢ`, `θ̈ᵢ = (uᵢ − Uᵢᵀ a) / Dᵢ`, `V̇ᵢ = a + Aᵢ θ̈ᵢ`.
+    ///
+    /// # Errors
+    /// As [`Self::forward_dynamics`]; a joint whose articulated inertia `Dᵢ` is not positive is
+    /// [`DynamicsError::SingularMassMatrix`].
+    pub fn forward_dynamics_aba(
+        &self,
+        theta: &DVector<f64>,
+        dtheta: &DVector<f64>,
+        tau: &DVector<f64>,
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+    ) -> Result<DVector<f64>, DynamicsError> {
+        self.joint_vector("θ", theta)?;
+        self.joint_vector("θ̇", dtheta)?;
+        self.joint_vector("τ", tau)?;
+        finite("g", g.iter())?;
+        finite("F_tip", ftip.iter())?;
+        let n = self.dof();
+        let t = self.link_transforms(theta);
+        let x: Vec<Matrix6<f64>> = t.iter().map(se3::adjoint).collect();
+        let mut twists = Vec::with_capacity(n);
+        let mut bias_acc = Vec::with_capacity(n);
+        let mut v = Vector6::zeros();
+        for i in 0..n {
+            let a = &self.axes[i];
+            v = x[i] * v + a * dtheta[i];
+            twists.push(v);
+            bias_acc.push(se3::small_adjoint(&v) * a * dtheta[i]);
+        }
+        let mut inertia = self.inertias.clone();
+        let mut bias: Vec<Vector6<f64>> = (0..n)
+            .map(|i| -se3::small_adjoint(&twists[i]).transpose() * (self.inertias[i] * twists[i]))
+            .collect();
+        bias[n - 1] += x[n].transpose() * ftip;
+        let mut u_vec = vec![Vector6::zeros(); n];
+        let mut d = vec![0.0; n];
+        let mut u = vec![0.0; n];
+        for i in (0..n).rev() {
+            let a = &self.axes[i];
+            u_vec[i] = inertia[i] * a;
+            d[i] = a.dot(&u_vec[i]);
+            u[i] = tau[i] - a.dot(&bias[i]);
+            let scale = 1.0 + inertia[i].norm();
+            if d[i].is_nan() || d[i] <= 1e-14 * scale {
+                return Err(DynamicsError::SingularMassMatrix);
+            }
+            if i > 0 {
+                let ia = inertia[i] - u_vec[i] * u_vec[i].transpose() / d[i];
+                let pa = bias[i] + ia * bias_acc[i] + u_vec[i] * (u[i] / d[i]);
+                inertia[i - 1] += x[i].transpose() * ia * x[i];
+                bias[i - 1] += x[i].transpose() * pa;
+            }
+        }
+        let mut ddtheta = DVector::zeros(n);
+        let mut vd = se3::stack(&Vector3::zeros(), &(-g));
+        for i in 0..n {
+            let a = x[i] * vd + bias_acc[i];
+            ddtheta[i] = (u[i] - u_vec[i].dot(&a)) / d[i];
+            vd = a + self.axes[i] * ddtheta[i];
+        }
+        if ddtheta.iter().all(|x| x.is_finite()) {
+            Ok(ddtheta)
+        } else {
+            Err(DynamicsError::SingularMassMatrix)
+        }
+    }
+
+    /// The kinetic energy `Σᵢ ½ Vᵢᵀ Gᵢ Vᵢ` from the links' body twists (computed outward as in
+    /// [`Self::inverse_dynamics`]); equal to `½ θ̇ᵀ M(θ) θ̇`.
+    ///
+    /// # Errors
+    /// `θ` or `θ̇` of the wrong length or non-finite.
+    pub fn kinetic_energy(
+        &self,
+        theta: &DVector<f64>,
+        dtheta: &DVector<f64>,
+    ) -> Result<f64, DynamicsError> {
+        self.joint_vector("θ", theta)?;
+        self.joint_vector("θ̇", dtheta)?;
+        let t = self.link_transforms(theta);
+        let mut v = Vector6::zeros();
+        let mut energy = 0.0;
+        for i in 0..self.dof() {
+            v = se3::adjoint(&t[i]) * v + self.axes[i] * dtheta[i];
+            energy += 0.5 * v.dot(&(self.inertias[i] * v));
+        }
+        Ok(energy)
+    }
+}
+
+fn size(what: &'static str, got: usize, expected: usize) -> Result<(), DynamicsError> {
+    if got == expected {
+        Ok(())
+    } else {
+        Err(DynamicsError::Dimension {
+            what,
+            got,
+            expected,
+        })
+    }
+}
+
+fn finite<'a>(
+    what: &'static str,
+    mut values: impl Iterator<Item = &'a f64>,
+) -> Result<(), DynamicsError> {
+    match values.position(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(index) => Err(DynamicsError::NotFinite { what, index }),
+    }
+}
+
+fn finite_list(
+    what: &'static str,
+    mut all_finite: impl Iterator<Item = bool>,
+) -> Result<(), DynamicsError> {
+    match all_finite.position(|ok| !ok) {
+        None => Ok(()),
+        Some(index) => Err(DynamicsError::NotFinite { what, index }),
+    }
+}

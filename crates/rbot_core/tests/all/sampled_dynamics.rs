@@ -1,0 +1,54 @@
+//! The dynamics checks of `common::dynamics` on seeded random chains (1–7 revolute or prismatic
+//! joints, links with off-frame centres of mass): runs natively and, through
+//! `wasm-pack test --headless --chrome`, in a real browser (where proptest is not used).
+
+use crate::common;
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use common::SplitMix64;
+use common::dynamics::{self as checks, State};
+use rbot_core::dynamics::Chain;
+
+const SAMPLES: usize = 200;
+
+fn for_samples(seed: u64, check: impl Fn(&Chain, &State) -> Result<(), String>) {
+    common::for_samples(seed, SAMPLES, |rng: &mut SplitMix64| {
+        let (chain, kinds) = rng.chain();
+        let state = checks::state(rng, &chain);
+        check(&chain, &state).map_err(|e| format!("{kinds} chain: {e}"))
+    });
+}
+
+#[test]
+fn mass_matrix_is_symmetric_positive_definite() {
+    for_samples(301, |c, s| {
+        checks::mass_matrix_is_symmetric_positive_definite(c, &s.0)
+    });
+}
+
+#[test]
+fn mass_matrix_by_crba_by_jacobians_and_by_rnea_agree() {
+    for_samples(302, |c, s| checks::mass_matrix_three_ways(c, &s.0));
+}
+
+#[test]
+fn inverse_dynamics_inverts_forward_dynamics() {
+    for_samples(303, checks::inverse_dynamics_inverts_forward_dynamics);
+}
+
+#[test]
+fn articulated_body_algorithm_matches_cholesky() {
+    for_samples(304, checks::aba_matches_cholesky);
+}
+
+#[test]
+fn kinetic_energy_is_half_qdot_m_qdot() {
+    for_samples(305, checks::kinetic_energy_is_the_mass_matrix_form);
+}
+
+#[test]
+fn kinetic_energy_changes_by_the_power_of_the_forces() {
+    for_samples(306, checks::power_balance_holds);
+}
