@@ -22,7 +22,10 @@
 //!   ([`Chain::forward_dynamics`]) and by the articulated-body algorithm in O(n)
 //!   ([`Chain::forward_dynamics_aba`]);
 //! - the kinetic energy `Σᵢ ½ Vᵢᵀ Gᵢ Vᵢ` from the links' twists ([`Chain::kinetic_energy`]), which
-//!   equals `½ θ̇ᵀ M(θ) θ̇`.
+//!   equals `½ θ̇ᵀ M(θ) θ̇`, and the potential energy of gravity ([`Chain::potential_energy`]);
+//! - `∂M/∂θ` analytically ([`Chain::mass_matrix_derivatives`]), the Christoffel symbols of the
+//!   first kind ([`Chain::christoffel`], notes eq. 5.2.5) and the Coriolis matrix
+//!   ([`Chain::coriolis_matrix`], eq. 5.2.9).
 //!
 //! Nothing here panics or returns `NaN` for bad input: wrong sizes and non-finite numbers are a
 //! [`DynamicsError`] that says which argument is wrong; a mass matrix that is not positive definite
@@ -31,7 +34,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Matrix6xX, Vector3, Vector6};
 
-use crate::se3;
+use crate::{se3, so3};
 
 /// The largest number of joints a [`Chain`] accepts (a bound on what a user or a file can ask for).
 pub const MAX_JOINTS: usize = 64;
@@ -449,6 +452,116 @@ impl Chain {
         for i in 0..self.dof() {
             v = se3::adjoint(&t[i]) * v + self.axes[i] * dtheta[i];
             energy += 0.5 * v.dot(&(self.inertias[i] * v));
+        }
+        Ok(energy)
+    }
+
+    /// The links' body Jacobians `Jᵢ` (6 × n, in `{i}`): column `j ≤ i` is `Ad_{T_{i,j}} Aⱼ`,
+    /// columns `j > i` are zero.
+    fn link_jacobians(&self, t: &[Matrix4<f64>]) -> Vec<Matrix6xX<f64>> {
+        let n = self.dof();
+        let mut jac = Matrix6xX::zeros(n);
+        let mut out = Vec::with_capacity(n);
+        for (i, (t_i, a)) in t.iter().zip(&self.axes).enumerate() {
+            jac = se3::adjoint(t_i) * jac;
+            jac.set_column(i, a);
+            out.push(jac.clone());
+        }
+        out
+    }
+
+    /// The partial derivatives `∂M/∂θₖ` (k = 1 … n), analytically: with `M = Σᵢ Jᵢᵀ Gᵢ Jᵢ`,
+    /// `∂M/∂θₖ = Σᵢ (Pᵢₖ + Pᵢₖᵀ)`, `Pᵢₖ = Jᵢᵀ Gᵢ ∂Jᵢ/∂θₖ`, and the derivative of a link Jacobian's
+    /// column is `∂Jᵢⱼ/∂θₖ = ad_{Jᵢⱼ} Jᵢₖ` for `j < k ≤ i` (zero otherwise), because
+    /// `∂T_{i,j}/∂θₖ = −[Jᵢₖ] T_{i,j}` there.
+    ///
+    /// # Errors
+    /// `θ` of the wrong length or non-finite.
+    pub fn mass_matrix_derivatives(
+        &self,
+        theta: &DVector<f64>,
+    ) -> Result<Vec<DMatrix<f64>>, DynamicsError> {
+        self.joint_vector("θ", theta)?;
+        let n = self.dof();
+        let t = self.link_transforms(theta);
+        let jacobians = self.link_jacobians(&t);
+        let mut out = vec![DMatrix::zeros(n, n); n];
+        for (i, (jac, g)) in jacobians.iter().zip(&self.inertias).enumerate() {
+            let gj = (jac.transpose() * g).transpose();
+            for (k, dm) in out.iter_mut().enumerate().take(i + 1) {
+                let mut d_jac = Matrix6xX::zeros(n);
+                for j in 0..k {
+                    let col = se3::small_adjoint(&jac.column(j).into_owned()) * jac.column(k);
+                    d_jac.set_column(j, &col);
+                }
+                let p = gj.transpose() * d_jac;
+                *dm += &p + p.transpose();
+            }
+        }
+        Ok(out)
+    }
+
+    /// The Christoffel symbols of the first kind, `Γᵢⱼₖ = ½ (∂mᵢⱼ/∂θₖ + ∂mᵢₖ/∂θⱼ − ∂mⱼₖ/∂θᵢ)`
+    /// (notes eq. 5.2.5, MR eq. 8.8), from [`Self::mass_matrix_derivatives`]: entry `i` is the
+    /// n × n matrix `Γᵢ` with `(Γᵢ)ⱼₖ = Γᵢⱼₖ`, so `cᵢ = θ̇ᵀ Γᵢ θ̇`.
+    ///
+    /// # Errors
+    /// `θ` of the wrong length or non-finite.
+    pub fn christoffel(&self, theta: &DVector<f64>) -> Result<Vec<DMatrix<f64>>, DynamicsError> {
+        let dm = self.mass_matrix_derivatives(theta)?;
+        let n = self.dof();
+        Ok((0..n)
+            .map(|i| {
+                DMatrix::from_fn(n, n, |j, k| {
+                    0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)])
+                })
+            })
+            .collect())
+    }
+
+    /// The Coriolis matrix `Cᵢⱼ(θ, θ̇) = Σₖ Γᵢⱼₖ(θ) θ̇ₖ` (notes eq. 5.2.9): `C θ̇` is the vector
+    /// `c(θ, θ̇)` of [`Self::vel_quadratic_forces`], and `Ṁ − 2C` is skew-symmetric.
+    ///
+    /// # Errors
+    /// `θ` or `θ̇` of the wrong length or non-finite.
+    pub fn coriolis_matrix(
+        &self,
+        theta: &DVector<f64>,
+        dtheta: &DVector<f64>,
+    ) -> Result<DMatrix<f64>, DynamicsError> {
+        self.joint_vector("θ̇", dtheta)?;
+        let gamma = self.christoffel(theta)?;
+        let n = self.dof();
+        Ok(DMatrix::from_fn(n, n, |i, j| {
+            (0..n).map(|k| gamma[i][(j, k)] * dtheta[k]).sum()
+        }))
+    }
+
+    /// The potential energy of gravity `V(θ) = −Σᵢ mᵢ gᵀ p_cᵢ(θ)`, with `p_cᵢ` link `i`'s centre of
+    /// mass in `{0}`. Each link's mass `mᵢ` and centre of mass `rᵢ` (in `{i}`) are read from `Gᵢ`:
+    /// `Gᵢ = [[I_b, m[r]], [−m[r], m 1]]`, so `mᵢ` is the mean of the lower-right diagonal and
+    /// `rᵢ = vee(upper-right block) / mᵢ`. Its gradient is [`Self::gravity_forces`].
+    ///
+    /// # Errors
+    /// `θ` or `g` of the wrong length or non-finite.
+    pub fn potential_energy(
+        &self,
+        theta: &DVector<f64>,
+        g: &Vector3<f64>,
+    ) -> Result<f64, DynamicsError> {
+        self.joint_vector("θ", theta)?;
+        finite("g", g.iter())?;
+        let t = self.link_transforms(theta);
+        let mut base_from_link = Matrix4::identity();
+        let mut energy = 0.0;
+        for (t_i, gi) in t.iter().zip(&self.inertias) {
+            base_from_link *= se3::inverse(t_i);
+            let m = (gi[(3, 3)] + gi[(4, 4)] + gi[(5, 5)]) / 3.0;
+            if m <= 0.0 {
+                continue;
+            }
+            let r = so3::vee(&gi.fixed_view::<3, 3>(0, 3).into_owned()) / m;
+            energy -= m * g.dot(&se3::transform_point(&base_from_link, &r));
         }
         Ok(energy)
     }

@@ -186,6 +186,13 @@ fn planar_2r_point_masses_match_the_lagrangian_closed_form() {
             close(&g, &[(m1 + m2) * g0 * l1 * c1 + g2, g2], 1e-13),
             "g at {th}: {g}"
         );
+        let pot = chain.potential_energy(&th, &gravity).expect("V");
+        let pot_expected =
+            m1 * g0 * l1 * f64::sin(q1) + m2 * g0 * (l1 * f64::sin(q1) + l2 * f64::sin(q1 + q2));
+        assert!(
+            (pot - pot_expected).abs() < 1e-13,
+            "V at {th}: {pot} vs {pot_expected}"
+        );
         let k = chain.kinetic_energy(&th, &dth).expect("K");
         let p1 = l1 * w1;
         let tip = Vector3::new(

@@ -1,6 +1,7 @@
 //! Property tests (proptest, native only) of the dynamics identities on random chains drawn from a
 //! proptest-chosen seed: `M(θ)` symmetric positive definite, the mass matrix by CRBA = `Σ JᵀGJ` =
-//! RNEA columns, `RNEA(FD(τ)) = τ`, ABA = Cholesky, `K = ½ θ̇ᵀMθ̇`, and the power balance. The
+//! RNEA columns, `RNEA(FD(τ)) = τ`, ABA = Cholesky, `K = ½ θ̇ᵀMθ̇`, the power balance, `∂M/∂θ`
+//! against finite differences, `C θ̇ = c` with `Ṁ − 2C` skew, and `g = ∂V/∂θ`. The
 //! same checks run in the browser on fixed seeds (`sampled_dynamics.rs`).
 
 #![cfg(not(target_arch = "wasm32"))]
@@ -48,5 +49,20 @@ proptest! {
     #[test]
     fn power_balance_holds(seed in any::<u64>()) {
         run(seed, checks::power_balance_holds)?;
+    }
+
+    #[test]
+    fn christoffel_symbols_come_from_the_true_derivative_of_m(seed in any::<u64>()) {
+        run(seed, |c, s| checks::mass_matrix_derivatives_match_finite_differences(c, &s.0))?;
+    }
+
+    #[test]
+    fn mdot_minus_2c_is_skew_symmetric(seed in any::<u64>()) {
+        run(seed, checks::coriolis_matrix_is_consistent)?;
+    }
+
+    #[test]
+    fn gravity_is_the_gradient_of_the_potential(seed in any::<u64>()) {
+        run(seed, checks::gravity_is_the_gradient_of_the_potential)?;
     }
 }

@@ -52,3 +52,20 @@ fn kinetic_energy_is_half_qdot_m_qdot() {
 fn kinetic_energy_changes_by_the_power_of_the_forces() {
     for_samples(306, checks::power_balance_holds);
 }
+
+#[test]
+fn mass_matrix_derivatives_match_finite_differences() {
+    for_samples(307, |c, s| {
+        checks::mass_matrix_derivatives_match_finite_differences(c, &s.0)
+    });
+}
+
+#[test]
+fn coriolis_matrix_gives_c_and_mdot_minus_2c_is_skew() {
+    for_samples(308, checks::coriolis_matrix_is_consistent);
+}
+
+#[test]
+fn gravity_torques_are_the_gradient_of_the_potential_energy() {
+    for_samples(309, checks::gravity_is_the_gradient_of_the_potential);
+}

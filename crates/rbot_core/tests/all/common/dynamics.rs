@@ -247,3 +247,79 @@ pub fn power_balance_holds(chain: &Chain, s: &State) -> Result<(), String> {
         format!("dK/dt = {dk} but θ̇ᵀ(τ − g − JᵀF) = {power}")
     })
 }
+
+/// The analytic `∂M/∂θₖ` equals a central difference of `M`.
+pub fn mass_matrix_derivatives_match_finite_differences(
+    chain: &Chain,
+    theta: &DVector<f64>,
+) -> Result<(), String> {
+    let err = |e: rbot_core::dynamics::DynamicsError| e.to_string();
+    let dm = chain.mass_matrix_derivatives(theta).map_err(err)?;
+    let h = 1e-6;
+    for (k, analytic) in dm.iter().enumerate() {
+        let mut plus = theta.clone();
+        let mut minus = theta.clone();
+        plus[k] += h;
+        minus[k] -= h;
+        let numeric = (chain.mass_matrix(&plus).map_err(err)?
+            - chain.mass_matrix(&minus).map_err(err)?)
+            / (2.0 * h);
+        let d = (analytic - &numeric).norm() / (1.0 + numeric.norm());
+        ensure(d < 1e-7, || {
+            format!(
+                "∂M/∂θ{} = {analytic} but the central difference is {numeric} ({d:e})",
+                k + 1
+            )
+        })?;
+    }
+    Ok(())
+}
+
+/// `C(θ, θ̇) θ̇ = c(θ, θ̇)` (the Christoffel form against Newton–Euler), and `Ṁ − 2C` is
+/// skew-symmetric with `Ṁ = Σₖ ∂M/∂θₖ θ̇ₖ`.
+pub fn coriolis_matrix_is_consistent(chain: &Chain, s: &State) -> Result<(), String> {
+    let (theta, dtheta, ..) = s;
+    let err = |e: rbot_core::dynamics::DynamicsError| e.to_string();
+    let c_mat = chain.coriolis_matrix(theta, dtheta).map_err(err)?;
+    let c = chain.vel_quadratic_forces(theta, dtheta).map_err(err)?;
+    let d = (&c_mat * dtheta - &c).norm() / (1.0 + c.norm());
+    ensure(d < 1e-10, || {
+        format!("C θ̇ = {} but c = {c} ({d:e})", &c_mat * dtheta)
+    })?;
+    let dm = chain.mass_matrix_derivatives(theta).map_err(err)?;
+    let n = chain.dof();
+    let m_dot = dm
+        .iter()
+        .enumerate()
+        .fold(DMatrix::zeros(n, n), |acc, (k, d)| acc + d * dtheta[k]);
+    let n_mat = &m_dot - &c_mat * 2.0;
+    let sym = (&n_mat + n_mat.transpose()).norm() / (1.0 + n_mat.norm());
+    ensure(sym < 1e-10, || {
+        format!("Ṁ − 2C = {n_mat} is not skew-symmetric ({sym:e})")
+    })
+}
+
+/// The gravity torques are the gradient of the potential energy: `g(θ) = ∂V/∂θ`.
+pub fn gravity_is_the_gradient_of_the_potential(chain: &Chain, s: &State) -> Result<(), String> {
+    let (theta, _, _, g, _) = s;
+    let err = |e: rbot_core::dynamics::DynamicsError| e.to_string();
+    let grav = chain.gravity_forces(theta, g).map_err(err)?;
+    let h = 1e-6;
+    let numeric = DVector::from_fn(chain.dof(), |k, _| {
+        let mut plus = theta.clone();
+        let mut minus = theta.clone();
+        plus[k] += h;
+        minus[k] -= h;
+        match (
+            chain.potential_energy(&plus, g),
+            chain.potential_energy(&minus, g),
+        ) {
+            (Ok(a), Ok(b)) => (a - b) / (2.0 * h),
+            _ => f64::NAN,
+        }
+    });
+    let d = (&grav - &numeric).norm() / (1.0 + grav.norm());
+    ensure(d < 1e-7, || {
+        format!("g(θ) = {grav} but ∂V/∂θ = {numeric} ({d:e})")
+    })
+}
