@@ -296,6 +296,7 @@ const BROWSER_MODULES: &[&str] = &[
     "sampled_properties",
     "sampled_rigid",
     "sampled_robots",
+    "simulate_known",
 ];
 
 /// The modules of [`BROWSER_MODULES`] with no `test <module>::… ... ok` line in `output`.

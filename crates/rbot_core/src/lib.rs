@@ -46,6 +46,8 @@
 //! - [`dynamics`]: rigid-body dynamics of open chains on the book's `(mlist, glist, slist)` — inverse
 //!   dynamics by recursive Newton–Euler, the mass matrix by composite rigid bodies and as `Σ JᵀGJ`,
 //!   forward dynamics by a Cholesky solve and by the articulated-body algorithm, kinetic energy.
+//! - [`simulate`]: integrating `q̈ = a(t, q, q̇)` — explicit and semi-implicit Euler, RK4 and
+//!   adaptive Dormand–Prince 5(4) — with energy bookkeeping and a stop reason instead of `NaN`s.
 //! - [`trajectory`]: cubic and quintic time scalings and straight-line joint trajectories.
 //! - [`errata`]: mistakes found in the course notes, each with a numerical check of the correction.
 //! - [`angles`]: wrapping and degree/radian helpers.
@@ -70,6 +72,7 @@ pub mod robot;
 pub mod rotation;
 pub mod screw;
 pub mod se3;
+pub mod simulate;
 pub mod so3;
 pub mod trajectory;
 pub mod urdf;

@@ -39,3 +39,4 @@ mod sampled_properties;
 mod sampled_rigid;
 mod sampled_robots;
 mod sampling_trace;
+mod simulate_known;
