@@ -46,6 +46,8 @@
 //! - [`dynamics`]: rigid-body dynamics of open chains on the book's `(mlist, glist, slist)` — inverse
 //!   dynamics by recursive Newton–Euler, the mass matrix by composite rigid bodies and as `Σ JᵀGJ`,
 //!   forward dynamics by a Cholesky solve and by the articulated-body algorithm, kinetic energy.
+//! - [`double_pendulum`]: the notes' §5.3 pendulum in closed form (absolute angles from the
+//!   downward vertical), its energies, and the notes' printed `M`, `C`, `V` for comparison.
 //! - [`simulate`]: integrating `q̈ = a(t, q, q̇)` — explicit and semi-implicit Euler, RK4 and
 //!   adaptive Dormand–Prince 5(4) — with energy bookkeeping and a stop reason instead of `NaN`s.
 //! - [`trajectory`]: cubic and quintic time scalings and straight-line joint trajectories.
@@ -60,6 +62,7 @@
 //!   every element that cannot be part of a serial chain (bounded to 5 MB and 64 movable joints).
 
 pub mod angles;
+pub mod double_pendulum;
 pub mod dynamics;
 pub mod errata;
 pub mod ik;
