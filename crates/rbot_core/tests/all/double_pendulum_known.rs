@@ -191,3 +191,40 @@ fn the_notes_mass_matrix_can_be_singular_and_bad_parameters_are_refused() {
         .expect("a");
     assert!(released[0] < 0.0, "falls back towards θ₁ = 0: {released}");
 }
+
+/// The chapter-5 errata: at seeded random pendulums and states the corrected forms match the
+/// references from the notes' own energies and the printed forms do not.
+#[test]
+fn the_chapter_5_errata_are_confirmed_at_random_states() {
+    use rbot_core::errata;
+    let mut rng = crate::common::SplitMix64::new(501);
+    for _ in 0..200 {
+        let p = DoublePendulum::new(
+            rng.uniform(0.2, 3.0),
+            rng.uniform(0.2, 3.0),
+            rng.uniform(0.2, 2.0),
+            rng.uniform(0.2, 2.0),
+            9.81,
+        )
+        .expect("valid");
+        let theta = Vector2::new(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0));
+        let dtheta = Vector2::new(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0));
+        for check in [
+            errata::check_pendulum_lagrangian_derivative(&p, &theta, &dtheta),
+            errata::check_pendulum_mass_matrix(&p, &theta),
+            errata::check_pendulum_gravity(&p, &theta),
+        ] {
+            assert!(
+                check.corrected_deviation < 1e-6,
+                "{}: the correction fails: {check:?}",
+                check.erratum.location
+            );
+            assert!(
+                check.notes_deviation > 1e-3,
+                "{}: the printed form happens to hold: {check:?}",
+                check.erratum.location
+            );
+        }
+    }
+    assert_eq!(errata::CHAPTER_5.len(), 3);
+}

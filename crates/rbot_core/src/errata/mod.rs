@@ -6,6 +6,10 @@
 //! Equation numbers are the notes' own. The texts are shown in the UI, so they avoid combining
 //! accents (egui does not place them): `dθ/dt` rather than θ with a dot.
 
+mod chapter5;
+
+pub use chapter5::*;
+
 use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector, Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector6};
