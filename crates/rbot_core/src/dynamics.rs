@@ -179,6 +179,19 @@ impl Chain {
         t
     }
 
+    fn check_state(
+        &self,
+        theta: &DVector<f64>,
+        dtheta: &DVector<f64>,
+        g: &Vector3<f64>,
+        ftip: &Vector6<f64>,
+    ) -> Result<(), DynamicsError> {
+        self.joint_vector("θ", theta)?;
+        self.joint_vector("θ̇", dtheta)?;
+        finite("g", g.iter())?;
+        finite("F_tip", ftip.iter())
+    }
+
     fn joint_vector(&self, what: &'static str, v: &DVector<f64>) -> Result<(), DynamicsError> {
         size(what, v.len(), self.dof())?;
         finite(what, v.iter())
@@ -203,11 +216,8 @@ impl Chain {
         g: &Vector3<f64>,
         ftip: &Vector6<f64>,
     ) -> Result<DVector<f64>, DynamicsError> {
-        self.joint_vector("θ", theta)?;
-        self.joint_vector("θ̇", dtheta)?;
+        self.check_state(theta, dtheta, g, ftip)?;
         self.joint_vector("θ̈", ddtheta)?;
-        finite("g", g.iter())?;
-        finite("F_tip", ftip.iter())?;
         let n = self.dof();
         let t = self.link_transforms(theta);
         let mut twists = Vec::with_capacity(n);
@@ -353,11 +363,7 @@ impl Chain {
         let m = self.mass_matrix(theta)?;
         let cholesky = m.cholesky().ok_or(DynamicsError::SingularMassMatrix)?;
         let ddtheta = cholesky.solve(&(tau - h));
-        if ddtheta.iter().all(|x| x.is_finite()) {
-            Ok(ddtheta)
-        } else {
-            Err(DynamicsError::SingularMassMatrix)
-        }
+        finite_accelerations(ddtheta)
     }
 
     /// Forward dynamics by the articulated-body algorithm (Featherstone), O(n), in the book's
@@ -379,11 +385,8 @@ impl Chain {
         g: &Vector3<f64>,
         ftip: &Vector6<f64>,
     ) -> Result<DVector<f64>, DynamicsError> {
-        self.joint_vector("θ", theta)?;
-        self.joint_vector("θ̇", dtheta)?;
+        self.check_state(theta, dtheta, g, ftip)?;
         self.joint_vector("τ", tau)?;
-        finite("g", g.iter())?;
-        finite("F_tip", ftip.iter())?;
         let n = self.dof();
         let t = self.link_transforms(theta);
         let x: Vec<Matrix6<f64>> = t.iter().map(se3::adjoint).collect();
@@ -427,11 +430,7 @@ impl Chain {
             ddtheta[i] = (u[i] - u_vec[i].dot(&a)) / d[i];
             vd = a + self.axes[i] * ddtheta[i];
         }
-        if ddtheta.iter().all(|x| x.is_finite()) {
-            Ok(ddtheta)
-        } else {
-            Err(DynamicsError::SingularMassMatrix)
-        }
+        finite_accelerations(ddtheta)
     }
 
     /// The kinetic energy `Σᵢ ½ Vᵢᵀ Gᵢ Vᵢ` from the links' body twists (computed outward as in
@@ -564,6 +563,15 @@ impl Chain {
             energy -= m * g.dot(&se3::transform_point(&base_from_link, &r));
         }
         Ok(energy)
+    }
+}
+
+/// Accelerations that came out non-finite can only mean a (numerically) singular mass matrix.
+fn finite_accelerations(ddtheta: DVector<f64>) -> Result<DVector<f64>, DynamicsError> {
+    if ddtheta.iter().all(|x| x.is_finite()) {
+        Ok(ddtheta)
+    } else {
+        Err(DynamicsError::SingularMassMatrix)
     }
 }
 
