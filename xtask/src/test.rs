@@ -282,6 +282,7 @@ fn count_passed(output: &str) -> usize {
 /// rigid-body, planning, robot (presets, URDF), inverse-kinematics, mobility and spatial
 /// manipulability checks. The proptest modules are native only and empty on wasm.
 const BROWSER_MODULES: &[&str] = &[
+    "control_known",
     "double_pendulum_known",
     "dynamics_known",
     "ik_known",

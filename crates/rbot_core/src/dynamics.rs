@@ -155,6 +155,21 @@ impl Chain {
         })
     }
 
+    /// The same chain with every link's spatial inertia multiplied by `factor` (the masses and
+    /// rotational inertias alike; the centres of mass stay): a controller's model of an arm whose
+    /// masses it gets wrong by that factor. A factor that is not a finite number ≥ 0 gives the chain
+    /// unchanged.
+    #[must_use]
+    pub fn with_scaled_inertia(&self, factor: f64) -> Self {
+        let mut out = self.clone();
+        if factor.is_finite() && factor >= 0.0 {
+            for g in &mut out.inertias {
+                *g *= factor;
+            }
+        }
+        out
+    }
+
     /// The number of joints `n`.
     pub fn dof(&self) -> usize {
         self.axes.len()

@@ -46,11 +46,14 @@
 //! - [`dynamics`]: rigid-body dynamics of open chains on the book's `(mlist, glist, slist)` — inverse
 //!   dynamics by recursive Newton–Euler, the mass matrix by composite rigid bodies and as `Σ JᵀGJ`,
 //!   forward dynamics by a Cholesky solve and by the articulated-body algorithm, kinetic energy.
+//! - [`control`]: joint-space PD, PD with gravity compensation and computed torque on a model
+//!   with a mass error, torque limits, and closed-loop tracking runs with their error and torques.
 //! - [`double_pendulum`]: the notes' §5.3 pendulum in closed form (absolute angles from the
 //!   downward vertical), its energies, and the notes' printed `M`, `C`, `V` for comparison.
 //! - [`simulate`]: integrating `q̈ = a(t, q, q̇)` — explicit and semi-implicit Euler, RK4 and
 //!   adaptive Dormand–Prince 5(4) — with energy bookkeeping and a stop reason instead of `NaN`s.
-//! - [`trajectory`]: cubic and quintic time scalings and straight-line joint trajectories.
+//! - [`trajectory`]: cubic, quintic and trapezoidal time scalings with their rates, and
+//!   straight-line joint trajectories and references.
 //! - [`errata`]: mistakes found in the course notes, each with a numerical check of the correction.
 //! - [`angles`]: wrapping and degree/radian helpers.
 //! - [`planning`]: discrete planning — the model `(X, U(x), f, x_I, X_G)`, the generic forward
@@ -62,6 +65,7 @@
 //!   every element that cannot be part of a serial chain (bounded to 5 MB and 64 movable joints).
 
 pub mod angles;
+pub mod control;
 pub mod double_pendulum;
 pub mod dynamics;
 pub mod errata;

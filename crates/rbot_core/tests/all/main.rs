@@ -16,6 +16,7 @@
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
 mod common;
+mod control_known;
 mod double_pendulum_known;
 mod dynamics_known;
 mod dynamics_properties;
