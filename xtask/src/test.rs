@@ -291,6 +291,7 @@ const BROWSER_MODULES: &[&str] = &[
     "known_rigid",
     "known_values",
     "manipulability_3d",
+    "mecanum_known",
     "robots_known",
     "sampled_dynamics",
     "sampled_ik",

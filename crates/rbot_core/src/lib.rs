@@ -50,6 +50,8 @@
 //!   with a mass error, torque limits, and closed-loop tracking runs with their error and torques.
 //! - [`double_pendulum`]: the notes' §5.3 pendulum in closed form (absolute angles from the
 //!   downward vertical), its energies, and the notes' printed `M`, `C`, `V` for comparison.
+//! - [`mecanum`]: a four-wheel mecanum base (the youBot's) — wheel speeds from the body twist and
+//!   back, derived from the wheel geometry, and the slip of inconsistent wheel speeds.
 //! - [`simulate`]: integrating `q̈ = a(t, q, q̇)` — explicit and semi-implicit Euler, RK4 and
 //!   adaptive Dormand–Prince 5(4) — with energy bookkeeping and a stop reason instead of `NaN`s.
 //! - [`trajectory`]: cubic, quintic and trapezoidal time scalings with their rates, and
@@ -72,6 +74,7 @@ pub mod errata;
 pub mod ik;
 pub mod kinematics;
 pub mod manipulability;
+pub mod mecanum;
 pub mod mobility;
 pub mod mr;
 pub mod planning;
