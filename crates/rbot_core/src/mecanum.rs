@@ -116,8 +116,9 @@ impl Mecanum {
     }
 
     /// The youBot's layout: wheels front-left `(l, w)`, front-right `(l, −w)`, rear-right
-    /// `(−l, −w)`, rear-left `(−l, w)`, rollers at −45°, +45°, −45°, +45°, radius `r`. KUKA's
-    /// published youBot base: `l = 0.235` m, `w = 0.15` m, `r = 0.0475` m ([`Self::youbot_default`]).
+    /// `(−l, −w)`, rear-left `(−l, w)`, rollers at −45°, +45°, −45°, +45°, radius `r`. The
+    /// Modern Robotics capstone's youBot has `l = 0.235` m, `w = 0.15` m, `r = 0.0475` m
+    /// ([`Self::youbot_default`]).
     ///
     /// # Errors
     /// A half-length or radius that is not a positive finite number.
