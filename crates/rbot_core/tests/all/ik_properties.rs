@@ -89,28 +89,33 @@ proptest! {
     #[test]
     fn subproblems_never_panic_and_their_solutions_hold(w1 in any_vector(), w2 in any_vector(), r in any_vector(),
                                                         p in any_vector(), q in any_vector(), delta in any_number()) {
-        // The scale of the problem (coordinates up to 10³⁰⁰): errors are judged relative to it.
+        // The scale of the problem (coordinates up to 10³⁰⁰): errors are judged relative to it, and
+        // in coordinates relative to the axis point r, as the subproblems are posed (adding r back
+        // to a rotated offset would round away offsets far below |r|·ε, which is the check's
+        // error, not the solver's).
         let scale = 1.0 + (p - r).amax().max((q - r).amax()).max(delta.abs());
+        let origin = Vector3::zeros();
+        let (u, v) = (p - r, q - r);
         if let Ok(s) = solver::subproblem1(&w1, &r, &p, &q) {
             for t in s.solutions.values() {
                 prop_assert!(t.is_finite());
                 if let solver::Solutions::Finite(_) = s.solutions {
-                    let reached = ik::rotate(&s.omega, &r, &p, t);
-                    prop_assert!(ik::distance(&reached, &q) < 1e-6 * scale);
+                    let reached = ik::rotate(&s.omega, &origin, &u, t);
+                    prop_assert!(ik::distance(&reached, &v) < 1e-6 * scale);
                 }
             }
         }
         if let Ok(s) = solver::subproblem2(&w1, &w2, &r, &p, &q) {
             for [t1, t2] in s.solutions.values() {
                 prop_assert!(t1.is_finite() && t2.is_finite());
-                let reached = ik::rotate(&s.omega1, &r, &ik::rotate(&s.omega2, &r, &p, t2), t1);
-                prop_assert!(ik::distance(&reached, &q) < 1e-6 * scale);
+                let reached = ik::rotate(&s.omega1, &origin, &ik::rotate(&s.omega2, &origin, &u, t2), t1);
+                prop_assert!(ik::distance(&reached, &v) < 1e-6 * scale);
             }
         }
         if let Ok(s) = solver::subproblem3(&w1, &r, &p, &q, delta) {
             for t in s.solutions.values() {
                 prop_assert!(t.is_finite());
-                let d = ik::distance(&ik::rotate(&s.omega, &r, &p, t), &q);
+                let d = ik::distance(&ik::rotate(&s.omega, &origin, &u, t), &v);
                 prop_assert!((d - delta).abs() < 1e-6 * scale, "distance {} for δ = {}", d, delta);
             }
         }
@@ -151,5 +156,27 @@ proptest! {
             .map_err(|e| TestCaseError::fail(e.to_string()))?;
         prop_assert!(dls.iterations() <= 40);
         prop_assert!(robot.within_limits(&dls.theta));
+    }
+}
+
+/// The case proptest found on 2026-12-18 (`r`, `p`, `q` near 10³⁰⁰ in x, offsets of about 2.5): the
+/// solver is right in coordinates relative to `r`; checking in absolute coordinates rounded the
+/// rotated offset's x away and reported a distance of 0.37 for δ = 1.36.
+#[test]
+fn subproblem3_far_from_the_origin_is_judged_relative_to_r() {
+    let w = Vector3::new(0.0, 0.0, -0.751_115_598_846_529_2);
+    let r = Vector3::new(1e300, -2.517_181_358_693_674_7, -1e-300);
+    let p = Vector3::new(1e300, 0.0, -1e-300);
+    let q = Vector3::new(1e300, -1e-300, 0.0);
+    let delta = 1.361_516_029_268_479_6;
+    let s = solver::subproblem3(&w, &r, &p, &q, delta).expect("valid input");
+    let solutions: Vec<f64> = s.solutions.values();
+    assert_eq!(solutions.len(), 2, "two solutions: {solutions:?}");
+    for t in solutions {
+        let d = ik::distance(
+            &ik::rotate(&s.omega, &Vector3::zeros(), &(p - r), t),
+            &(q - r),
+        );
+        assert!((d - delta).abs() < 1e-9, "distance {d} for δ = {delta}");
     }
 }
