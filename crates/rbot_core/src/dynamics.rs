@@ -302,16 +302,9 @@ impl Chain {
         self.joint_vector("θ", theta)?;
         let n = self.dof();
         let t = self.link_transforms(theta);
-        let mut jac = Matrix6xX::zeros(n);
         let mut m = DMatrix::zeros(n, n);
-        for (i, (t_i, (a, g))) in t
-            .iter()
-            .zip(self.axes.iter().zip(&self.inertias))
-            .enumerate()
-        {
-            jac = se3::adjoint(t_i) * jac;
-            jac.set_column(i, a);
-            m += jac.transpose() * g * &jac;
+        for (jac, g) in self.link_jacobians(&t).iter().zip(&self.inertias) {
+            m += jac.transpose() * g * jac;
         }
         Ok(m)
     }
@@ -405,15 +398,10 @@ impl Chain {
         let n = self.dof();
         let t = self.link_transforms(theta);
         let x: Vec<Matrix6<f64>> = t.iter().map(se3::adjoint).collect();
-        let mut twists = Vec::with_capacity(n);
-        let mut bias_acc = Vec::with_capacity(n);
-        let mut v = Vector6::zeros();
-        for i in 0..n {
-            let a = &self.axes[i];
-            v = x[i] * v + a * dtheta[i];
-            twists.push(v);
-            bias_acc.push(se3::small_adjoint(&v) * a * dtheta[i]);
-        }
+        let twists = self.link_twists(&x, dtheta);
+        let bias_acc: Vec<Vector6<f64>> = (0..n)
+            .map(|i| se3::small_adjoint(&twists[i]) * self.axes[i] * dtheta[i])
+            .collect();
         let mut inertia = self.inertias.clone();
         let mut bias: Vec<Vector6<f64>> = (0..n)
             .map(|i| -se3::small_adjoint(&twists[i]).transpose() * (self.inertias[i] * twists[i]))
@@ -460,14 +448,32 @@ impl Chain {
     ) -> Result<f64, DynamicsError> {
         self.joint_vector("θ", theta)?;
         self.joint_vector("θ̇", dtheta)?;
-        let t = self.link_transforms(theta);
+        let x: Vec<Matrix6<f64>> = self
+            .link_transforms(theta)
+            .iter()
+            .map(se3::adjoint)
+            .collect();
+        Ok(self
+            .link_twists(&x, dtheta)
+            .iter()
+            .zip(&self.inertias)
+            .map(|(v, g)| 0.5 * v.dot(&(g * v)))
+            .sum())
+    }
+
+    /// The links' body twists `Vᵢ = Ad_{T_{i,i−1}} V_{i−1} + Aᵢ θ̇ᵢ` from `V₀ = 0`, given the
+    /// adjoints `Ad_{T_{i,i−1}}` of [`Self::link_transforms`].
+    fn link_twists(&self, x: &[Matrix6<f64>], dtheta: &DVector<f64>) -> Vec<Vector6<f64>> {
         let mut v = Vector6::zeros();
-        let mut energy = 0.0;
-        for i in 0..self.dof() {
-            v = se3::adjoint(&t[i]) * v + self.axes[i] * dtheta[i];
-            energy += 0.5 * v.dot(&(self.inertias[i] * v));
-        }
-        Ok(energy)
+        self.axes
+            .iter()
+            .zip(x)
+            .zip(dtheta.iter())
+            .map(|((a, x_i), &w)| {
+                v = x_i * v + a * w;
+                v
+            })
+            .collect()
     }
 
     /// The links' body Jacobians `Jᵢ` (6 × n, in `{i}`): column `j ≤ i` is `Ad_{T_{i,j}} Aⱼ`,
@@ -501,14 +507,14 @@ impl Chain {
         let jacobians = self.link_jacobians(&t);
         let mut out = vec![DMatrix::zeros(n, n); n];
         for (i, (jac, g)) in jacobians.iter().zip(&self.inertias).enumerate() {
-            let gj = (jac.transpose() * g).transpose();
+            let jt_g = jac.transpose() * g;
             for (k, dm) in out.iter_mut().enumerate().take(i + 1) {
                 let mut d_jac = Matrix6xX::zeros(n);
                 for j in 0..k {
                     let col = se3::small_adjoint(&jac.column(j).into_owned()) * jac.column(k);
                     d_jac.set_column(j, &col);
                 }
-                let p = gj.transpose() * d_jac;
+                let p = &jt_g * d_jac;
                 *dm += &p + p.transpose();
             }
         }
