@@ -27,6 +27,14 @@
 //!   first kind ([`Chain::christoffel`], notes eq. 5.2.5) and the Coriolis matrix
 //!   ([`Chain::coriolis_matrix`], eq. 5.2.9).
 //!
+//! Inverse dynamics, the mass matrix, forward dynamics by ABA and the kinetic energy run, inside,
+//! in a frame per joint with z along its axis and the origin on it (as pinocchio does): there a
+//! revolute joint's screw is `[e_z; 0]`, its exponential a turn about z, and a screw's dot product
+//! one entry; transforms are kept as rotation and translation and applied to twists, wrenches and
+//! inertias by their block formulas instead of 6 × 6 adjoints. The answers do not depend on the
+//! frames (`τᵢ = Fᵢᵀ Aᵢ` and `M` are invariants); `cargo xtask bench` times them against pinocchio
+//! (BENCHMARKS.md).
+//!
 //! Nothing here panics or returns `NaN` for bad input: wrong sizes and non-finite numbers are a
 //! [`DynamicsError`] that says which argument is wrong; a mass matrix that is not positive definite
 //! (a link with no mass about its joint) is an error of forward dynamics, not a division by zero.
@@ -35,6 +43,89 @@
 use nalgebra::{DMatrix, DVector, Matrix4, Matrix6, Matrix6xX, Vector3, Vector6};
 
 use crate::{se3, so3};
+
+mod spatial;
+
+use spatial::{JointExp, RigidInertia, Xform};
+
+/// The chain as its fast algorithms see it: each link in its joint's frame `{jᵢ}` (z along the
+/// joint axis, origin on it: [`spatial::joint_frame`]), where a revolute joint's screw is `[e_z; 0]`
+/// and its exponential a turn about z, like pinocchio's joint frames.
+#[derive(Clone, Debug, PartialEq)]
+struct JointFrames {
+    /// Each joint's exponential by its kind.
+    exp: Vec<JointExp>,
+    /// `Cᵢ = Kᵢ⁻¹ M_{i−1,i}⁻¹ K_{i−1}` for i = 1 … n + 1 (`K₀ = K_{n+1} = 1`), so that
+    /// `T'_{i,i−1} = e^{−[A'ᵢ]θᵢ} Cᵢ` in the joint frames.
+    consts: Vec<Xform>,
+    /// `A'ᵢ = Ad_{Kᵢ⁻¹} Aᵢ`.
+    axes: Vec<Vector6<f64>>,
+    /// `Some(k)` when `A'ᵢ` is the unit vector `e_k` (revolute: 2, prismatic: 5), so that
+    /// `A'ᵢ · F = F_k`.
+    unit_axes: Vec<Option<usize>>,
+    /// `G'ᵢ = Ad_{Kᵢ}ᵀ Gᵢ Ad_{Kᵢ}`.
+    inertias: Vec<Matrix6<f64>>,
+    /// The `G'ᵢ` as rigid bodies' inertias (mass, first moment, rotational inertia), when every
+    /// `Gᵢ` is one: the composite-rigid-body algorithm then sums bodies, not 6 × 6 matrices.
+    rigid: Option<Vec<RigidInertia>>,
+    /// Every `Gᵢ` symmetric, so the articulated inertias are too (half the work to move them).
+    symmetric: bool,
+}
+
+impl JointFrames {
+    fn new(home_inv: &[Matrix4<f64>], inertias: &[Matrix6<f64>], axes: &[Vector6<f64>]) -> Self {
+        let n = axes.len();
+        let frames: Vec<(Xform, JointExp, Vector6<f64>)> =
+            axes.iter().map(spatial::joint_frame).collect();
+        let k = |i: usize| {
+            if i == 0 || i > n {
+                Xform::identity()
+            } else {
+                frames[i - 1].0
+            }
+        };
+        let consts = (1..=n + 1)
+            .map(|i| {
+                k(i).inverse()
+                    .then(&Xform::from_matrix(&home_inv[i - 1]))
+                    .then(&k(i - 1))
+            })
+            .collect();
+        let rigid = inertias
+            .iter()
+            .zip(&frames)
+            .map(|(g, (k, _, _))| RigidInertia::from_matrix(g).map(|b| b.seen_from(k)))
+            .collect();
+        Self {
+            consts,
+            inertias: inertias
+                .iter()
+                .zip(&frames)
+                .map(|(g, (k, _, _))| k.congruence(g))
+                .collect(),
+            rigid,
+            symmetric: inertias.iter().all(|g| *g == g.transpose()),
+            axes: frames.iter().map(|f| f.2).collect(),
+            unit_axes: frames
+                .iter()
+                .map(|f| match f.1 {
+                    JointExp::RevoluteZ => Some(2),
+                    JointExp::PrismaticZ => Some(5),
+                    JointExp::General(_) => None,
+                })
+                .collect(),
+            exp: frames.into_iter().map(|f| f.1).collect(),
+        }
+    }
+
+    /// `A'ᵢ · F`, one entry of `F` for a revolute or prismatic joint.
+    fn axis_dot(&self, i: usize, f: &Vector6<f64>) -> f64 {
+        match self.unit_axes[i] {
+            Some(k) => f[k],
+            None => self.axes[i].dot(f),
+        }
+    }
+}
 
 /// The largest number of joints a [`Chain`] accepts (a bound on what a user or a file can ask for).
 pub const MAX_JOINTS: usize = 64;
@@ -97,6 +188,8 @@ pub struct Chain {
     inertias: Vec<Matrix6<f64>>,
     /// `Aᵢ`, joint `i`'s screw in `{i}`.
     axes: Vec<Vector6<f64>>,
+    /// The same chain in the joints' frames, for RNEA, CRBA and ABA.
+    fast: JointFrames,
 }
 
 impl Chain {
@@ -148,11 +241,23 @@ impl Chain {
             home *= mlist[i];
             axes.push(se3::adjoint(&se3::inverse(&home)) * s);
         }
-        Ok(Self {
-            home_inv: mlist.iter().map(se3::inverse).collect(),
-            inertias: glist.to_vec(),
+        let home_inv: Vec<Matrix4<f64>> = mlist.iter().map(se3::inverse).collect();
+        Ok(Self::from_parts(home_inv, glist.to_vec(), axes))
+    }
+
+    /// The chain with its derived fields (the transforms as rotation and translation, the joint
+    /// exponentials, the inertias' structure) computed from the three lists.
+    fn from_parts(
+        home_inv: Vec<Matrix4<f64>>,
+        inertias: Vec<Matrix6<f64>>,
+        axes: Vec<Vector6<f64>>,
+    ) -> Self {
+        Self {
+            fast: JointFrames::new(&home_inv, &inertias, &axes),
+            home_inv,
+            inertias,
             axes,
-        })
+        }
     }
 
     /// The same chain with every link's spatial inertia multiplied by `factor` (the masses and
@@ -161,13 +266,14 @@ impl Chain {
     /// unchanged.
     #[must_use]
     pub fn with_scaled_inertia(&self, factor: f64) -> Self {
-        let mut out = self.clone();
-        if factor.is_finite() && factor >= 0.0 {
-            for g in &mut out.inertias {
-                *g *= factor;
-            }
+        if !(factor.is_finite() && factor >= 0.0) {
+            return self.clone();
         }
-        out
+        Self::from_parts(
+            self.home_inv.clone(),
+            self.inertias.iter().map(|g| g * factor).collect(),
+            self.axes.clone(),
+        )
     }
 
     /// The number of joints `n`.
@@ -191,6 +297,22 @@ impl Chain {
             .map(|((a, &q), m_inv)| se3::exp(&(-a * q)) * m_inv)
             .collect();
         t.push(self.home_inv[self.dof()]);
+        t
+    }
+
+    /// The transforms `T'_{i,i−1} = e^{−[A'ᵢ]θᵢ} Cᵢ` between the joint frames ([`JointFrames`]),
+    /// then `T'_{n+1,n} = C_{n+1}`, as rotations and translations.
+    fn link_xforms(&self, theta: &DVector<f64>) -> Vec<Xform> {
+        let f = &self.fast;
+        let mut t = Vec::with_capacity(self.dof() + 1);
+        t.extend(
+            f.exp
+                .iter()
+                .zip(theta.iter())
+                .zip(&f.consts)
+                .map(|((e, &q), c)| e.then(q, c)),
+        );
+        t.push(f.consts[self.dof()]);
         t
     }
 
@@ -234,26 +356,32 @@ impl Chain {
         self.check_state(theta, dtheta, g, ftip)?;
         self.joint_vector("θ̈", ddtheta)?;
         let n = self.dof();
-        let t = self.link_transforms(theta);
+        let t = self.link_xforms(theta);
         let mut twists = Vec::with_capacity(n);
         let mut accels = Vec::with_capacity(n);
         let mut v = Vector6::zeros();
         let mut vd = se3::stack(&Vector3::zeros(), &(-g));
         for i in 0..n {
-            let x = se3::adjoint(&t[i]);
-            let a = &self.axes[i];
-            v = x * v + a * dtheta[i];
-            vd = x * vd + se3::small_adjoint(&v) * a * dtheta[i] + a * ddtheta[i];
+            let a = &self.fast.axes[i];
+            v = t[i].motion(&v) + a * dtheta[i];
+            vd = t[i].motion(&vd) + spatial::ad(&v, a) * dtheta[i] + a * ddtheta[i];
             twists.push(v);
             accels.push(vd);
         }
         let mut tau = DVector::zeros(n);
         let mut f = *ftip;
         for i in (0..n).rev() {
-            let gi = &self.inertias[i];
-            f = se3::adjoint(&t[i + 1]).transpose() * f + gi * accels[i]
-                - se3::small_adjoint(&twists[i]).transpose() * (gi * twists[i]);
-            tau[i] = f.dot(&self.axes[i]);
+            let (momentum, inertial) = match &self.fast.rigid {
+                Some(bodies) => (bodies[i].apply(&twists[i]), bodies[i].apply(&accels[i])),
+                None => (
+                    self.fast.inertias[i] * twists[i],
+                    self.fast.inertias[i] * accels[i],
+                ),
+            };
+            f = t[i + 1].force_back(&f)
+                + inertial
+                + spatial::minus_ad_transpose(&twists[i], &momentum);
+            tau[i] = self.fast.axis_dot(i, &f);
         }
         Ok(tau)
     }
@@ -268,20 +396,44 @@ impl Chain {
     pub fn mass_matrix(&self, theta: &DVector<f64>) -> Result<DMatrix<f64>, DynamicsError> {
         self.joint_vector("θ", theta)?;
         let n = self.dof();
-        let t = self.link_transforms(theta);
-        let x: Vec<Matrix6<f64>> = t.iter().map(se3::adjoint).collect();
-        let mut composite = self.inertias.clone();
-        for i in (0..n - 1).rev() {
-            let outer = x[i + 1].transpose() * composite[i + 1] * x[i + 1];
-            composite[i] += outer;
-        }
+        let x = self.link_xforms(theta);
+        // F_i = Iᶜᵢ Aᵢ, from composite rigid bodies when every link is one.
+        let wrenches: Vec<Vector6<f64>> = if let Some(bodies) = &self.fast.rigid {
+            let mut composite = bodies.clone();
+            for i in (0..n - 1).rev() {
+                let outer = composite[i + 1].seen_from(&x[i + 1]);
+                composite[i].add(&outer);
+            }
+            composite
+                .iter()
+                .zip(&self.fast.axes)
+                .map(|(c, a)| c.apply(a))
+                .collect()
+        } else {
+            let mut composite = self.fast.inertias.clone();
+            for i in (0..n - 1).rev() {
+                let outer = x[i + 1].congruence(&composite[i + 1]);
+                composite[i] += outer;
+            }
+            composite
+                .iter()
+                .zip(&self.fast.axes)
+                .map(|(c, a)| c * a)
+                .collect()
+        };
         let mut m = DMatrix::zeros(n, n);
-        for i in 0..n {
-            let mut f = composite[i] * self.axes[i];
-            m[(i, i)] = self.axes[i].dot(&f);
-            for j in (0..i).rev() {
-                f = x[j + 1].transpose() * f;
-                let mij = self.axes[j].dot(&f);
+        for (i, f) in wrenches.iter().enumerate() {
+            m[(i, i)] = self.fast.axis_dot(i, f);
+        }
+        // Column by column of the ancestors: at step j every wrench of a link i > j is in {j + 1}
+        // and moves to {j}. The moves of one step are independent of each other, so they overlap
+        // in the processor (carried link by link they would be one long chain of dependent work).
+        let mut wrenches = wrenches;
+        for j in (0..n - 1).rev() {
+            let x_j = &x[j + 1];
+            for (i, f) in wrenches.iter_mut().enumerate().skip(j + 1) {
+                *f = x_j.force_back(f);
+                let mij = self.fast.axis_dot(j, f);
                 m[(i, j)] = mij;
                 m[(j, i)] = mij;
             }
@@ -396,22 +548,21 @@ impl Chain {
         self.check_state(theta, dtheta, g, ftip)?;
         self.joint_vector("τ", tau)?;
         let n = self.dof();
-        let t = self.link_transforms(theta);
-        let x: Vec<Matrix6<f64>> = t.iter().map(se3::adjoint).collect();
+        let x = self.link_xforms(theta);
         let twists = self.link_twists(&x, dtheta);
         let bias_acc: Vec<Vector6<f64>> = (0..n)
-            .map(|i| se3::small_adjoint(&twists[i]) * self.axes[i] * dtheta[i])
+            .map(|i| spatial::ad(&twists[i], &self.fast.axes[i]) * dtheta[i])
             .collect();
-        let mut inertia = self.inertias.clone();
+        let mut inertia = self.fast.inertias.clone();
         let mut bias: Vec<Vector6<f64>> = (0..n)
-            .map(|i| -se3::small_adjoint(&twists[i]).transpose() * (self.inertias[i] * twists[i]))
+            .map(|i| spatial::minus_ad_transpose(&twists[i], &(self.fast.inertias[i] * twists[i])))
             .collect();
-        bias[n - 1] += x[n].transpose() * ftip;
+        bias[n - 1] += x[n].force_back(ftip);
         let mut u_vec = vec![Vector6::zeros(); n];
         let mut d = vec![0.0; n];
         let mut u = vec![0.0; n];
         for i in (0..n).rev() {
-            let a = &self.axes[i];
+            let a = &self.fast.axes[i];
             u_vec[i] = inertia[i] * a;
             d[i] = a.dot(&u_vec[i]);
             u[i] = tau[i] - a.dot(&bias[i]);
@@ -422,16 +573,20 @@ impl Chain {
             if i > 0 {
                 let ia = inertia[i] - u_vec[i] * u_vec[i].transpose() / d[i];
                 let pa = bias[i] + ia * bias_acc[i] + u_vec[i] * (u[i] / d[i]);
-                inertia[i - 1] += x[i].transpose() * ia * x[i];
-                bias[i - 1] += x[i].transpose() * pa;
+                inertia[i - 1] += if self.fast.symmetric {
+                    x[i].congruence_symmetric(&ia)
+                } else {
+                    x[i].congruence(&ia)
+                };
+                bias[i - 1] += x[i].force_back(&pa);
             }
         }
         let mut ddtheta = DVector::zeros(n);
         let mut vd = se3::stack(&Vector3::zeros(), &(-g));
         for i in 0..n {
-            let a = x[i] * vd + bias_acc[i];
+            let a = x[i].motion(&vd) + bias_acc[i];
             ddtheta[i] = (u[i] - u_vec[i].dot(&a)) / d[i];
-            vd = a + self.axes[i] * ddtheta[i];
+            vd = a + self.fast.axes[i] * ddtheta[i];
         }
         finite_accelerations(ddtheta)
     }
@@ -448,29 +603,26 @@ impl Chain {
     ) -> Result<f64, DynamicsError> {
         self.joint_vector("θ", theta)?;
         self.joint_vector("θ̇", dtheta)?;
-        let x: Vec<Matrix6<f64>> = self
-            .link_transforms(theta)
-            .iter()
-            .map(se3::adjoint)
-            .collect();
+        let x = self.link_xforms(theta);
         Ok(self
             .link_twists(&x, dtheta)
             .iter()
-            .zip(&self.inertias)
+            .zip(&self.fast.inertias)
             .map(|(v, g)| 0.5 * v.dot(&(g * v)))
             .sum())
     }
 
     /// The links' body twists `Vᵢ = Ad_{T_{i,i−1}} V_{i−1} + Aᵢ θ̇ᵢ` from `V₀ = 0`, given the
-    /// adjoints `Ad_{T_{i,i−1}}` of [`Self::link_transforms`].
-    fn link_twists(&self, x: &[Matrix6<f64>], dtheta: &DVector<f64>) -> Vec<Vector6<f64>> {
+    /// transforms `T_{i,i−1}` of [`Self::link_xforms`].
+    fn link_twists(&self, x: &[Xform], dtheta: &DVector<f64>) -> Vec<Vector6<f64>> {
         let mut v = Vector6::zeros();
-        self.axes
+        self.fast
+            .axes
             .iter()
             .zip(x)
             .zip(dtheta.iter())
             .map(|((a, x_i), &w)| {
-                v = x_i * v + a * w;
+                v = x_i.motion(&v) + a * w;
                 v
             })
             .collect()
