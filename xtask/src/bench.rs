@@ -8,6 +8,9 @@
 //!   (`crates/rbot_bench_wasm`, sharing `crates/rbot_core/benches/shared/*_workloads.rs`) and
 //!   timed under node, once with the bench profile (opt-level 3, like criterion) and once with the
 //!   release profile the app ships (opt-level "z"); tables of native versus wasm with the ratios,
+//! - criterion's `dynamics` bench (CRBA, RNEA and ABA of the UR5 and the Panda read from their URDF
+//!   files) against pinocchio timed in the same run ([`crate::pinocchio`]; skipped with a note
+//!   when there is no C++ compiler), native and wasm,
 //! - the release `.wasm` size, raw and gzip -9,
 //! - navigation → first rendered frame in headless Chromium, median of 5, for a 2D and a 3D lesson,
 //!   and frames per second while orbiting a 3D view (tests/e2e/first-frame.mjs).
@@ -19,7 +22,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::util::{self, cargo, check_args, cmd, exec, has_flag, run_captured};
-use crate::{tools, web};
+use crate::{pinocchio, tools, web};
 
 /// The rigid-body kernels, each timed as rbot_core's function and as the inline baseline
 /// `<name>_inline` (names as in rigid_workloads.rs and criterion's ids).
@@ -124,6 +127,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
             "planning",
             "--bench",
             "kinematics",
+            "--bench",
+            "dynamics",
         ]);
         exec(c)?;
     }
@@ -133,6 +138,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
     print_rigid_table(&wasm_opt3, &wasm_optz)?;
     print_planning_table(&wasm_opt3, &wasm_optz)?;
     print_kinematics_tables(&wasm_opt3, &wasm_optz)?;
+    let peer = pinocchio::run()?;
+    print_dynamics_table(&wasm_opt3, &wasm_optz, peer.as_ref())?;
     if has_flag(args, "--no-site") {
         return Ok(());
     }
@@ -418,6 +425,90 @@ fn print_kinematics_tables(opt3: &[(String, f64)], optz: &[(String, f64)]) -> Re
         return Err(format!(
             "no IK success rows in {} (run without --no-criterion)",
             dir.join(IK_SUCCESS_FILE).display()
+        ));
+    }
+    Ok(())
+}
+
+/// The dynamics workloads (criterion ids in the group `dynamics`, wasm and pinocchio names, as in
+/// dynamics_workloads.rs).
+const DYNAMICS_WORKLOADS: &[&str] = &[
+    "mass_matrix_ur5",
+    "rnea_ur5",
+    "aba_ur5",
+    "mass_matrix_panda",
+    "rnea_panda",
+    "aba_panda",
+];
+/// The goal of rbot_core / pinocchio (native, same run) for every dynamics workload.
+const DYNAMICS_PEER_GOAL: f64 = 0.8;
+/// The dynamics bench's checksums, relative to the criterion folder.
+const DYNAMICS_CHECKSUMS_FILE: &str = "dynamics/checksums.txt";
+
+/// rbot_core against pinocchio (when `peer` ran) and in wasm. Fails if the two programs' checksums
+/// differ by more than 10⁻⁹ relative: then they did not compute the same dynamics.
+fn print_dynamics_table(
+    opt3: &[(String, f64)],
+    optz: &[(String, f64)],
+    peer: Option<&pinocchio::PeerResults>,
+) -> Result<(), String> {
+    let dir = criterion_dir();
+    if let Some(peer) = peer {
+        let ours = std::fs::read_to_string(dir.join(DYNAMICS_CHECKSUMS_FILE)).unwrap_or_default();
+        let ours = pinocchio::parse(&ours, "check");
+        for (name, theirs) in &peer.checksums {
+            let Some(mine) = lookup(&ours, name) else {
+                return Err(format!(
+                    "no rbot_core checksum for {name} in {} (run without --no-criterion)",
+                    dir.join(DYNAMICS_CHECKSUMS_FILE).display()
+                ));
+            };
+            if (mine - theirs).abs() > 1e-9 * theirs.abs().max(1.0) {
+                return Err(format!(
+                    "rbot_core and pinocchio disagree on {name}: {mine} against {theirs}"
+                ));
+            }
+        }
+    }
+    let timings = peer.map_or(&[][..], |p| &p.timings[..]);
+    println!(
+        "
+| workload | ours native | pinocchio native | ratio | goal ≤ {DYNAMICS_PEER_GOAL}× | ours wasm (opt3) | wasm/native | wasm opt-z (shipped) |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    let mut missing = Vec::new();
+    for &name in DYNAMICS_WORKLOADS {
+        let native = criterion_median_ns(&dir, "dynamics", name);
+        if native.is_none() {
+            missing.push(name);
+        }
+        let theirs = lookup(timings, name);
+        let ok = match (native, theirs) {
+            (Some(a), Some(b)) if b > 0.0 => Some(a / b <= DYNAMICS_PEER_GOAL),
+            _ => None,
+        };
+        let wasm = lookup(opt3, name);
+        let wasm_ratio = match (wasm, native) {
+            (Some(w), Some(n)) if n > 0.0 => Some(w / n),
+            _ => None,
+        };
+        println!(
+            "| {name} | {} | {} | {} | {} | {} | {} ({}) | {} |",
+            fmt_time(native),
+            fmt_time(theirs),
+            fmt_ratio(native, theirs),
+            met(ok),
+            fmt_time(wasm),
+            fmt_ratio(wasm, native),
+            met(wasm_ratio.map(|r| r <= KINEMATICS_WASM_RATIO_GOAL)),
+            fmt_time(lookup(optz, name)),
+        );
+    }
+    if !missing.is_empty() {
+        return Err(format!(
+            "no criterion estimates for {} in {} (run without --no-criterion)",
+            missing.join(", "),
+            dir.display()
         ));
     }
     Ok(())

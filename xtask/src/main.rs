@@ -17,6 +17,7 @@
 
 mod bench;
 mod deps;
+mod pinocchio;
 mod serve;
 mod test;
 mod tools;

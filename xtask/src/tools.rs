@@ -219,14 +219,20 @@ fn debian_package_installed(name: &str) -> bool {
 
 /// Chromium, ChromeDriver and lavapipe from Debian (with `sudo -n` when not root).
 pub fn ensure_debian_packages() -> Result<(), String> {
+    ensure_debian(DEBIAN_PACKAGES)
+}
+
+/// The Debian `packages` that are not installed yet, installed with apt (with `sudo -n` when not
+/// root); on a system without dpkg, a line saying what to install.
+pub fn ensure_debian(packages: &[&str]) -> Result<(), String> {
     if output("dpkg-query", &["--version"]).is_none() {
         println!(
             "setup: not a Debian system; install {} yourself",
-            DEBIAN_PACKAGES.join(", ")
+            packages.join(", ")
         );
         return Ok(());
     }
-    let missing: Vec<&str> = DEBIAN_PACKAGES
+    let missing: Vec<&str> = packages
         .iter()
         .copied()
         .filter(|p| !debian_package_installed(p))

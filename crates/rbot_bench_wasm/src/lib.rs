@@ -1,10 +1,9 @@
 //! # rbot_bench_wasm — rbot_core's benchmarks in wasm
 //!
 //! The workloads of `crates/rbot_core/benches/shared/rigid_workloads.rs`,
-//! `planning_workloads.rs` and `kinematics_workloads.rs` (the same files the criterion benches
-//! `rigid`, `planning` and `kinematics` include), exported to JavaScript so that `bench.cjs` can
-//! time them under node: the rigid-body workloads first, then the planning ones, then the
-//! kinematics ones. Built and run by `cargo xtask bench`; see BENCHMARKS.md.
+//! `planning_workloads.rs`, `kinematics_workloads.rs` and `dynamics_workloads.rs` (the same files
+//! the criterion benches `rigid`, `planning`, `kinematics` and `dynamics` include), exported to
+//! JavaScript so that `bench.cjs` can time them under node, in that order. Built and run by `cargo xtask bench`; see BENCHMARKS.md.
 
 #[path = "../../rbot_core/benches/shared/rigid_workloads.rs"]
 mod workloads;
@@ -14,6 +13,9 @@ mod planning_workloads;
 
 #[path = "../../rbot_core/benches/shared/kinematics_workloads.rs"]
 mod kinematics_workloads;
+
+#[path = "../../rbot_core/benches/shared/dynamics_workloads.rs"]
+mod dynamics_workloads;
 
 use std::sync::OnceLock;
 
@@ -31,11 +33,18 @@ fn kinematics_inputs() -> &'static kinematics_workloads::KinematicsInputs {
     INPUTS.get_or_init(kinematics_workloads::KinematicsInputs::new)
 }
 
+/// The dynamics chains (read from the bundled URDF files) and states, built on first use.
+fn dynamics_inputs() -> &'static dynamics_workloads::DynamicsInputs {
+    static INPUTS: OnceLock<dynamics_workloads::DynamicsInputs> = OnceLock::new();
+    INPUTS.get_or_init(dynamics_workloads::DynamicsInputs::new)
+}
+
 /// Which list workload `index` is in, and its index there.
 enum Workload {
     Rigid(usize),
     Planning(usize),
     Kinematics(usize),
+    Dynamics(usize),
     None,
 }
 
@@ -43,12 +52,15 @@ fn workload(index: usize) -> Workload {
     let rigid = workloads::WORKLOADS.len();
     let planning = rigid + planning_workloads::PLANNING_WORKLOADS.len();
     let kinematics = planning + kinematics_workloads::KINEMATICS_WORKLOADS.len();
+    let dynamics = kinematics + dynamics_workloads::DYNAMICS_WORKLOADS.len();
     if index < rigid {
         Workload::Rigid(index)
     } else if index < planning {
         Workload::Planning(index - rigid)
     } else if index < kinematics {
         Workload::Kinematics(index - planning)
+    } else if index < dynamics {
+        Workload::Dynamics(index - kinematics)
     } else {
         Workload::None
     }
@@ -60,6 +72,7 @@ pub fn workload_count() -> usize {
     workloads::WORKLOADS.len()
         + planning_workloads::PLANNING_WORKLOADS.len()
         + kinematics_workloads::KINEMATICS_WORKLOADS.len()
+        + dynamics_workloads::DYNAMICS_WORKLOADS.len()
 }
 
 /// Name of workload `index` (the criterion benchmark id); empty when out of range.
@@ -71,6 +84,7 @@ pub fn workload_name(index: usize) -> String {
         Workload::Kinematics(i) => kinematics_workloads::KINEMATICS_WORKLOADS[i]
             .name
             .to_owned(),
+        Workload::Dynamics(i) => dynamics_workloads::DYNAMICS_WORKLOADS[i].name.to_owned(),
         Workload::None => String::new(),
     }
 }
@@ -85,6 +99,9 @@ pub fn prepare_workload(index: usize) {
         }
         Workload::Kinematics(_) => {
             kinematics_inputs();
+        }
+        Workload::Dynamics(_) => {
+            dynamics_inputs();
         }
         Workload::Rigid(_) | Workload::None => {}
     }
@@ -107,6 +124,9 @@ pub fn run_workload(index: usize, iterations: usize) {
         }
         Workload::Kinematics(i) => {
             kinematics_workloads::run_many(kinematics_inputs(), i, iterations);
+        }
+        Workload::Dynamics(i) => {
+            dynamics_workloads::run_many(dynamics_inputs(), i, iterations);
         }
         Workload::None => {}
     }
