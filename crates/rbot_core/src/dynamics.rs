@@ -555,18 +555,26 @@ impl Chain {
             .collect();
         let mut inertia = self.fast.inertias.clone();
         let mut bias: Vec<Vector6<f64>> = (0..n)
-            .map(|i| spatial::minus_ad_transpose(&twists[i], &(self.fast.inertias[i] * twists[i])))
+            .map(|i| {
+                let momentum = match &self.fast.rigid {
+                    Some(bodies) => bodies[i].apply(&twists[i]),
+                    None => self.fast.inertias[i] * twists[i],
+                };
+                spatial::minus_ad_transpose(&twists[i], &momentum)
+            })
             .collect();
         bias[n - 1] += x[n].force_back(ftip);
         let mut u_vec = vec![Vector6::zeros(); n];
         let mut d = vec![0.0; n];
         let mut u = vec![0.0; n];
         for i in (0..n).rev() {
-            let a = &self.fast.axes[i];
-            u_vec[i] = inertia[i] * a;
-            d[i] = a.dot(&u_vec[i]);
-            u[i] = tau[i] - a.dot(&bias[i]);
-            let scale = 1.0 + inertia[i].norm();
+            u_vec[i] = match self.fast.unit_axes[i] {
+                Some(k) => inertia[i].column(k).into_owned(),
+                None => inertia[i] * self.fast.axes[i],
+            };
+            d[i] = self.fast.axis_dot(i, &u_vec[i]);
+            u[i] = tau[i] - self.fast.axis_dot(i, &bias[i]);
+            let scale = 1.0 + inertia[i].amax();
             if d[i].is_nan() || d[i] <= 1e-14 * scale {
                 return Err(DynamicsError::SingularMassMatrix);
             }
