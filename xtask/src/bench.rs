@@ -16,7 +16,8 @@
 //!   and frames per second while orbiting a 3D view (tests/e2e/first-frame.mjs).
 //!
 //! `--no-criterion` reuses criterion's last estimates (target/criterion); `--no-site` skips the web
-//! build, its size and the first-frame time.
+//! build, its size and the first-frame time; `--only-dynamics` runs only the dynamics bench and its
+//! table (with the wasm workloads, which are built together).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -110,40 +111,45 @@ const KINEMATICS_WASM_RATIO_GOAL: f64 = 2.0;
 /// The IK success-rate rows written by the kinematics bench, relative to the criterion folder.
 const IK_SUCCESS_FILE: &str = "kinematics/ik_success.txt";
 
-/// `cargo xtask bench [--no-criterion] [--no-site]`.
+/// `cargo xtask bench [--no-criterion] [--no-site] [--only-dynamics]`.
 pub fn run(args: &[String]) -> Result<(), String> {
-    check_args(args, &["--no-criterion", "--no-site"], &[])?;
+    check_args(
+        args,
+        &["--no-criterion", "--no-site", "--only-dynamics"],
+        &[],
+    )?;
+    let only_dynamics = has_flag(args, "--only-dynamics");
     if !has_flag(args, "--no-criterion") {
         let mut c = cargo();
-        c.args([
-            "bench",
-            "-p",
-            "rbot_core",
-            "--bench",
-            "planar",
-            "--bench",
-            "rigid",
-            "--bench",
-            "planning",
-            "--bench",
-            "kinematics",
-            "--bench",
-            "dynamics",
-        ]);
+        c.args(["bench", "-p", "rbot_core"]);
+        let benches: &[&str] = if only_dynamics {
+            &["dynamics"]
+        } else {
+            &["planar", "rigid", "planning", "kinematics", "dynamics"]
+        };
+        for b in benches {
+            c.args(["--bench", b]);
+        }
         exec(c)?;
     }
     tools::ensure_web_build_tools()?;
     let wasm_opt3 = wasm_workloads(&["--profile", "bench"], "opt3")?;
     let wasm_optz = wasm_workloads(&["--release"], "optz")?;
+    if only_dynamics {
+        let (ours, peer) = dynamics_rounds(!has_flag(args, "--no-criterion"))?;
+        return print_dynamics_table(&ours, &wasm_opt3, &wasm_optz, peer.as_ref());
+    }
     print_rigid_table(&wasm_opt3, &wasm_optz)?;
     print_planning_table(&wasm_opt3, &wasm_optz)?;
     print_kinematics_tables(&wasm_opt3, &wasm_optz)?;
-    let peer = pinocchio::run()?;
-    print_dynamics_table(&wasm_opt3, &wasm_optz, peer.as_ref())?;
+    let (ours, peer) = dynamics_rounds(!has_flag(args, "--no-criterion"))?;
+    print_dynamics_table(&ours, &wasm_opt3, &wasm_optz, peer.as_ref())?;
     if has_flag(args, "--no-site") {
         return Ok(());
     }
     tools::ensure_npm_packages()?;
+    // Chromium for the first-frame measurement (the test command installs it too).
+    tools::ensure_debian_packages()?;
     let site = web::default_site_dir();
     web::build(web::Profile::Release, &site)?;
     let wasm = web::wasm_path(&site);
@@ -445,9 +451,71 @@ const DYNAMICS_PEER_GOAL: f64 = 0.8;
 /// The dynamics bench's checksums, relative to the criterion folder.
 const DYNAMICS_CHECKSUMS_FILE: &str = "dynamics/checksums.txt";
 
-/// rbot_core against pinocchio (when `peer` ran) and in wasm. Fails if the two programs' checksums
-/// differ by more than 10⁻⁹ relative: then they did not compute the same dynamics.
+/// `(workload, ns per call)` rows.
+type Timings = Vec<(String, f64)>;
+
+/// Rounds of the dynamics comparison: rbot_core's criterion bench and pinocchio's program take
+/// turns this many times, and each side's fastest median counts, so that a change of the machine's
+/// load between the two runs (seen here: ±30 %) does not decide the ratio.
+const DYNAMICS_ROUNDS: usize = 3;
+
+/// The native dynamics timings: rbot_core's (criterion medians) and pinocchio's, each the fastest
+/// of [`DYNAMICS_ROUNDS`] alternating runs (criterion's last run only, if `rerun` is false or there
+/// is no peer). The peer's checksums are those of its last run.
+fn dynamics_rounds(
+    rerun: bool,
+) -> Result<(Timings, Option<pinocchio::PeerResults>), String> {
+    let dir = criterion_dir();
+    let read_ours = || -> Vec<(String, f64)> {
+        DYNAMICS_WORKLOADS
+            .iter()
+            .filter_map(|&n| Some((n.to_owned(), criterion_median_ns(&dir, "dynamics", n)?)))
+            .collect()
+    };
+    let keep_min = |best: &mut Vec<(String, f64)>, new: Vec<(String, f64)>| {
+        for (name, ns) in new {
+            match best.iter_mut().find(|(n, _)| *n == name) {
+                Some((_, b)) => *b = b.min(ns),
+                None => best.push((name, ns)),
+            }
+        }
+    };
+    let mut ours = read_ours();
+    let Some(peer) = pinocchio::prepare()? else {
+        return Ok((ours, None));
+    };
+    if !rerun {
+        println!(
+            "bench: --no-criterion, so rbot_core's dynamics times are criterion's last run only"
+        );
+    }
+    let mut theirs = Vec::new();
+    let mut checksums = Vec::new();
+    for round in 0..DYNAMICS_ROUNDS {
+        if round > 0 && rerun {
+            let mut c = cargo();
+            c.args(["bench", "-p", "rbot_core", "--bench", "dynamics"]);
+            exec(c)?;
+            keep_min(&mut ours, read_ours());
+        }
+        let r = peer.run()?;
+        keep_min(&mut theirs, r.timings);
+        checksums = r.checksums;
+    }
+    Ok((
+        ours,
+        Some(pinocchio::PeerResults {
+            timings: theirs,
+            checksums,
+        }),
+    ))
+}
+
+/// rbot_core (`native`, ns per call) against pinocchio (when `peer` ran) and in wasm. Fails if the
+/// two programs' checksums differ by more than 10⁻⁹ relative: then they did not compute the same
+/// dynamics.
 fn print_dynamics_table(
+    native: &[(String, f64)],
     opt3: &[(String, f64)],
     optz: &[(String, f64)],
     peer: Option<&pinocchio::PeerResults>,
@@ -472,13 +540,20 @@ fn print_dynamics_table(
     }
     let timings = peer.map_or(&[][..], |p| &p.timings[..]);
     println!(
-        "
-| workload | ours native | pinocchio native | ratio | goal ≤ {DYNAMICS_PEER_GOAL}× | ours wasm (opt3) | wasm/native | wasm opt-z (shipped) |"
+        "\nNative: each side's fastest median of {DYNAMICS_ROUNDS} alternating runs{}.",
+        if peer.is_some() {
+            ""
+        } else {
+            " (pinocchio not run)"
+        }
+    );
+    println!(
+        "\n| workload | ours native | pinocchio native | ratio | goal ≤ {DYNAMICS_PEER_GOAL}× | ours wasm (opt3) | wasm/native | wasm opt-z (shipped) |"
     );
     println!("|---|---|---|---|---|---|---|---|");
     let mut missing = Vec::new();
     for &name in DYNAMICS_WORKLOADS {
-        let native = criterion_median_ns(&dir, "dynamics", name);
+        let native = lookup(native, name);
         if native.is_none() {
             missing.push(name);
         }

@@ -28,7 +28,7 @@ use std::process::ExitCode;
 
 fn usage() -> &'static str {
     "usage: cargo xtask <serve [--port N] [--no-build] [--debug] | test | build-web [--debug] [--out DIR] | \
-     setup [--no-system] | check-deps | bench [--no-criterion] [--no-site]>"
+     setup [--no-system] | check-deps | bench [--no-criterion] [--no-site] [--only-dynamics]>"
 }
 
 fn main() -> ExitCode {

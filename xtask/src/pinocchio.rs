@@ -28,9 +28,14 @@ pub struct PeerResults {
     pub checksums: Vec<(String, f64)>,
 }
 
-/// Builds (when needed) and runs the peer; `Ok(None)` with a printed note when this machine has
-/// no `g++` or no `python3`.
-pub fn run() -> Result<Option<PeerResults>, String> {
+/// The built peer program.
+pub struct Peer {
+    program: PathBuf,
+}
+
+/// Builds the peer when needed; `Ok(None)` with a printed note when this machine has no `g++` or
+/// no `python3`.
+pub fn prepare() -> Result<Option<Peer>, String> {
     if output("g++", &["--version"]).is_none() {
         println!("bench: no g++ on this machine, so pinocchio is not timed (install g++)");
         return Ok(None);
@@ -47,16 +52,23 @@ pub fn run() -> Result<Option<PeerResults>, String> {
     if is_stale(&program, &source) {
         compile(&source, &prefix, &program)?;
     }
-    let mut c = Command::new(&program);
-    c.arg(util::root().join("assets/robots"));
-    let (ok, out) = run_captured(c)?;
-    if !ok {
-        return Err("the pinocchio benchmark failed".to_owned());
+    Ok(Some(Peer { program }))
+}
+
+impl Peer {
+    /// One run of every workload.
+    pub fn run(&self) -> Result<PeerResults, String> {
+        let mut c = Command::new(&self.program);
+        c.arg(util::root().join("assets/robots"));
+        let (ok, out) = run_captured(c)?;
+        if !ok {
+            return Err("the pinocchio benchmark failed".to_owned());
+        }
+        Ok(PeerResults {
+            timings: parse(&out, "pinocchio"),
+            checksums: parse(&out, "check"),
+        })
     }
-    Ok(Some(PeerResults {
-        timings: parse(&out, "pinocchio"),
-        checksums: parse(&out, "check"),
-    }))
 }
 
 /// `<prefix> <name> <value>` lines.
