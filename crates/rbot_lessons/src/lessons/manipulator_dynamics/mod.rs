@@ -3,7 +3,8 @@
 //! instant shown the lesson lists `M`, one slice `Γᵢ` of the Christoffel symbols (5.2.5) at a time
 //! and `C` (5.2.9) with their numbers, the gravity torques that holding the arm still takes, the
 //! equation with the numbers substituted, and plots one joint's torque along the move split into
-//! its inertial, velocity-product and gravity parts. The 3D view draws the arm with each joint's
+//! its inertial, velocity-product and gravity parts, stacked (positive parts upward from zero,
+//! negative ones downward) under the total. The 3D view draws the arm with each joint's
 //! torque as an arrow along its axis. Every number is `rbot_core::dynamics`; the link bodies are
 //! the presets' (published for the UR5, Panda and youBot arm, rods for the others).
 //!

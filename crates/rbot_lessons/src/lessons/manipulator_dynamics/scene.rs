@@ -1,9 +1,9 @@
 //! What the views of `manipulator_dynamics` draw: the arm at the instant shown with each joint's
 //! torque as an arrow along its axis, and the plot of one joint's torque along the move, split
-//! into its parts.
+//! into its parts, stacked under the total.
 
 use egui::{Color32, Ui, Vec2 as EVec2};
-use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use egui_plot::{FilledArea, Legend, Line, Plot, PlotPoints, VLine};
 use rbot_core::kinematics;
 use rbot_scene::palette::Palette;
 
@@ -102,9 +102,25 @@ impl ManipulatorDynamics {
             .x_axis_label("t (s)")
             .y_axis_label(format!("τ{} (N m)", joint + 1))
             .show(ui, |p| {
-                p.line(Line::new("M θ''", series(1)).color(palette.force));
-                p.line(Line::new("C θ'", series(2)).color(palette.velocity));
-                p.line(Line::new("g(θ)", series(3)).color(palette.singular));
+                // The parts stacked, positive ones upward from 0 and negative ones downward, so
+                // that the bands of one instant add up to τ (the line on top).
+                let xs: Vec<f64> = curve.iter().map(|q| q[0]).collect();
+                let mut up = vec![0.0; curve.len()];
+                let mut down = vec![0.0; curve.len()];
+                for (k, name, color) in [
+                    (1, "M θ''", palette.force),
+                    (2, "C θ'", palette.velocity),
+                    (3, "g(θ)", palette.singular),
+                ] {
+                    let fill = color.gamma_multiply(0.6);
+                    let (up_lo, down_hi) = (up.clone(), down.clone());
+                    for ((u, d), q) in up.iter_mut().zip(down.iter_mut()).zip(curve) {
+                        *u += q[k].max(0.0);
+                        *d += q[k].min(0.0);
+                    }
+                    p.add(FilledArea::new(name, &xs, &up_lo, &up).fill_color(fill));
+                    p.add(FilledArea::new(name, &xs, &down, &down_hi).fill_color(fill));
+                }
                 p.line(Line::new("τ", series(4)).color(palette.text).width(2.0));
                 p.vline(VLine::new("now", t).color(palette.joint));
             });
