@@ -462,9 +462,7 @@ const DYNAMICS_ROUNDS: usize = 3;
 /// The native dynamics timings: rbot_core's (criterion medians) and pinocchio's, each the fastest
 /// of [`DYNAMICS_ROUNDS`] alternating runs (criterion's last run only, if `rerun` is false or there
 /// is no peer). The peer's checksums are those of its last run.
-fn dynamics_rounds(
-    rerun: bool,
-) -> Result<(Timings, Option<pinocchio::PeerResults>), String> {
+fn dynamics_rounds(rerun: bool) -> Result<(Timings, Option<pinocchio::PeerResults>), String> {
     let dir = criterion_dir();
     let read_ours = || -> Vec<(String, f64)> {
         DYNAMICS_WORKLOADS
