@@ -316,6 +316,19 @@ test("mecanum_base: homework 18 runs to the goal in the browser without touching
   await saveArtifact("mecanum_base-end.png", after);
   assert.ok(pixelDiff(before, after) > 500, "the track and the plots are drawn");
   assert.match(new URL(page.url()).search, /t=/, "the time is in the address bar");
+  // The robot in 3D at the goal: a WebGL view that draws a scene, and the choice in the address bar.
+  await clickButton(page, canvas, widgets, "Robot in 3D");
+  let views = [];
+  for (let i = 0; i < 100 && views.length === 0; i++) {
+    views = (await widgets()).filter((w) => w.role === "Canvas");
+    if (views.length === 0) await new Promise((done) => setTimeout(done, 100));
+  }
+  assert.equal(views.length, 1, "the 3D view is shown");
+  const in3d = await canvas.screenshot();
+  await saveArtifact("mecanum_base-3d.png", in3d);
+  const stats = pixelStats(crop(in3d, views[0]));
+  assert.ok(stats.colours >= 24 && stats.nonBackground > 0.02, `the 3D view shows the robot: ${JSON.stringify(stats)}`);
+  assert.match(new URL(page.url()).search, /view=3d/, "the view is in the address bar");
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -103,3 +103,51 @@ fn driving_by_hand_with_the_sliders_and_the_keys() {
     assert!(turned.z > moved.z + 0.05, "{moved} → {turned}");
     h.snapshot("lessons/mecanum_base_drive");
 }
+
+#[test]
+fn the_3d_view_is_picked_kept_in_the_link_and_follows_the_base() {
+    let mut h = harness_with(MecanumBase::default(), WIDE);
+    h.run();
+    click(&mut h, "Robot in 3D");
+    assert_eq!(
+        h.state().view(),
+        rbot_lessons::lessons::mecanum_base::View::Robot3d
+    );
+    h.get_by_label_contains("3D view of the youBot");
+    assert!(
+        h.state()
+            .to_query()
+            .contains(&("view".to_owned(), "3d".to_owned()))
+    );
+    // Played to the end, the view still shows the base (now at the goal) and says so.
+    click(&mut h, "To the end");
+    assert_eq!(shown(&h, "status"), "at the goal");
+    h.get_by_label_contains("3D view of the youBot");
+    h.get_by_label_contains("the arm as computed torque moves it");
+}
+
+#[test]
+fn halfway_in_3d_snapshot() {
+    // Halfway along the default mission: the platform among the walls, the wheels' rollers, the
+    // arm on its way to the carrying pose.
+    let mut h = harness_with(from_url::<MecanumBase>("view=3d&t=4"), WIDE);
+    h.run();
+    h.snapshot("lessons/mecanum_base_3d");
+}
+
+#[test]
+fn a_link_reopens_the_same_stop_at_a_wall() {
+    // Gains with more than a link's four decimals; the mission stops at a wall. The link's
+    // mission must stop at the same step (it did not when the lesson ran on the unrounded gains).
+    let q = "rows=5&cols=5&maze=0&v=0.7900728474000791&a=2.9254587694273066&kp=1\
+             &kd=10.409494783893706&tmax=0.19416086963590146&t=4.998494069385176";
+    let first = from_url::<MecanumBase>(q);
+    let link = rbot_lessons::url_state::encode(&first.to_query());
+    let again = from_url::<MecanumBase>(&link);
+    for l in [&first, &again] {
+        let m = l.mission().expect("a mission");
+        assert!(m.contact().is_some(), "the base touches a wall: {link}");
+        assert!((l.time() - m.contact().expect("contact").t).abs() < 1e-9);
+    }
+    assert_eq!(rbot_lessons::url_state::encode(&again.to_query()), link);
+}

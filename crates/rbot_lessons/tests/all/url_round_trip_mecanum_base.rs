@@ -23,14 +23,18 @@ fn state_query() -> impl Strategy<Value = String> {
             r(&TORQUE_RANGE),
         ),
         (0.0..=5.0f64, 0u64..=1_000_000_000, any::<bool>()),
+        (any::<bool>(), common::camera_param()),
     )
-        .prop_map(|((rows, cols, maze), (v, a, kp, kd, tmax), (t, seed, drive))| {
-            format!(
-                "rows={rows}&cols={cols}&maze={maze}&v={v}&a={a}&kp={kp}&kd={kd}&tmax={tmax}&t={t}\
-                 &mode={}&seed={seed}",
-                if drive { "drive" } else { "goal" }
-            )
-        })
+        .prop_map(
+            |((rows, cols, maze), (v, a, kp, kd, tmax), (t, seed, drive), (three_d, cam))| {
+                format!(
+                    "rows={rows}&cols={cols}&maze={maze}&v={v}&a={a}&kp={kp}&kd={kd}&tmax={tmax}\
+                     &t={t}&mode={}&view={}&seed={seed}{cam}",
+                    if drive { "drive" } else { "goal" },
+                    if three_d { "3d" } else { "top" },
+                )
+            },
+        )
 }
 
 proptest! {

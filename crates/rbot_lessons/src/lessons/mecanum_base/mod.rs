@@ -13,6 +13,10 @@
 //! - `t=` the time shown (s; the mission is simulated that far when the link opens);
 //! - `mode=goal|drive` homework 18's mission, or driving by hand in the same maze (a link opens
 //!   with the base at the start);
+//! - `view=top|3d` the maze from above, or the robot in 3D (platform, wheels and arm among the
+//!   walls near it);
+//! - `cam=` the 3D camera (as in the other 3D lessons, its target relative to the base, which it
+//!   follows);
 //! - `seed=` the exercise instance (whole number 0 to 10⁹).
 //!
 //! The folder:
@@ -22,12 +26,14 @@
 //!   clearance, touch), the wheels now, the arm;
 //! - `scene.rs` — the 2D view (walls, A*'s path, the reference, the footprint, its track) and the
 //!   plots (tracking error, wheel torques);
+//! - `robot3d.rs` — the 3D view of the platform, the wheels and the arm;
 //! - `exercise.rs` — the seeded exercise: the wheel speeds of a sideways move;
 //! - `tests.rs` — the unit tests.
 
 mod drive;
 mod exercise;
 mod panel;
+mod robot3d;
 mod scene;
 mod state;
 #[cfg(test)]
@@ -36,12 +42,13 @@ mod tests;
 
 pub use drive::{Driving, MAX_SPEED, MAX_TURN_DEG, MAX_WHEEL, Mode};
 pub use exercise::{Instance, check_wheel_answer};
+pub use robot3d::{ARM_MOUNT, PLATFORM_BOTTOM, PLATFORM_HEIGHT, home_camera};
 
 use std::ops::RangeInclusive;
 
 use egui::{Ui, Vec2 as EVec2};
 use rbot_core::mecanum::homework18::{self, Mission, MissionConfig};
-use rbot_scene::Camera2d;
+use rbot_scene::{Camera2d, OrbitCamera};
 
 use crate::exercise::{ExerciseSeed, ExerciseState};
 use crate::layout::{self, SidePanel};
@@ -68,6 +75,25 @@ pub const SPEEDS: [f64; 4] = [1.0, 2.0, 5.0, 10.0];
 /// The seed of a first visit.
 const DEFAULT_SEED: u64 = 1;
 
+/// Which view the lesson shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum View {
+    /// The maze from above: walls, path, reference, footprint and track.
+    Top,
+    /// The robot in 3D among the walls near it.
+    Robot3d,
+}
+
+impl View {
+    /// The `view=` value.
+    pub fn slug(self) -> &'static str {
+        match self {
+            Self::Top => "top",
+            Self::Robot3d => "3d",
+        }
+    }
+}
+
 /// The lesson state; see the [module documentation](self) for its URL form.
 #[derive(Clone, Debug)]
 pub struct MecanumBase {
@@ -78,6 +104,9 @@ pub struct MecanumBase {
     playing: bool,
     speed: f64,
     camera: Option<Camera2d>,
+    view: View,
+    /// The 3D camera relative to the base (`None` at home).
+    camera3d: Option<OrbitCamera>,
     mode: Mode,
     driving: Driving,
     seed: ExerciseSeed,
@@ -94,6 +123,8 @@ impl Default for MecanumBase {
             playing: false,
             speed: 2.0,
             camera: None,
+            view: View::Top,
+            camera3d: None,
             mode: Mode::Goal,
             driving: Driving::default(),
             seed: ExerciseSeed::new(DEFAULT_SEED),
@@ -136,6 +167,25 @@ impl MecanumBase {
         self.mode
     }
 
+    /// The view shown.
+    pub fn view(&self) -> View {
+        self.view
+    }
+
+    /// The view picker, then the view chosen.
+    fn view_ui(&mut self, ui: &mut Ui, size: EVec2) {
+        ui.horizontal(|ui| {
+            ui.label("View:");
+            ui.selectable_value(&mut self.view, View::Top, "Maze from above");
+            ui.selectable_value(&mut self.view, View::Robot3d, "Robot in 3D");
+        });
+        let size = EVec2::new(size.x, (size.y - 28.0).max(200.0));
+        match self.view {
+            View::Top => self.scene_ui(ui, size),
+            View::Robot3d => self.robot3d_ui(ui, size),
+        }
+    }
+
     /// The hand-driving state.
     pub fn driving(&self) -> &Driving {
         &self.driving
@@ -153,6 +203,20 @@ impl MecanumBase {
 
     /// Sets the mission up again after a change of its settings (the play head back to 0).
     fn rebuild(&mut self) {
+        // The mission runs on the numbers its link holds (four decimals), so that a link reopens
+        // exactly this mission: a stop at a wall can move by a step when a gain changes in the
+        // fifth decimal.
+        let link = |x: &mut f64| *x = (*x * 1e4).round() / 1e4;
+        let c = &mut self.config;
+        for x in [
+            &mut c.max_speed,
+            &mut c.max_accel,
+            &mut c.kp,
+            &mut c.kd,
+            &mut c.params.torque_limit,
+        ] {
+            link(x);
+        }
         self.driving.drive = None;
         self.driving.track.clear();
         let mut mission = Mission::new(&self.config).map_err(|e| e.to_string());
@@ -238,14 +302,14 @@ impl Lesson for MecanumBase {
             },
             |l, ui, ()| {
                 let avail = ui.available_size();
-                l.scene_ui(ui, EVec2::new(avail.x, (avail.y * 0.62).max(260.0)));
+                l.view_ui(ui, EVec2::new(avail.x, (avail.y * 0.62).max(260.0)));
                 l.plots_ui(ui, (ui.available_height() - 8.0).max(130.0), true);
             },
             |l, ui| {
                 Self::intro_ui(ui);
                 l.controls_ui(ui);
                 let w = ui.available_width();
-                l.scene_ui(ui, EVec2::new(w, w.min(420.0)));
+                l.view_ui(ui, EVec2::new(w, w.min(420.0)));
                 l.plots_ui(ui, 160.0, false);
                 l.status_ui(ui);
                 l.exercise_ui(ui);
@@ -281,7 +345,8 @@ impl Lesson for MecanumBase {
 
     fn query_keys(&self) -> &'static [&'static str] {
         &[
-            "rows", "cols", "maze", "v", "a", "kp", "kd", "tmax", "t", "mode", "seed",
+            "rows", "cols", "maze", "v", "a", "kp", "kd", "tmax", "t", "mode", "view", "cam",
+            "seed",
         ]
     }
 

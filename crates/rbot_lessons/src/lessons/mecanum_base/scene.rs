@@ -12,7 +12,7 @@ use rbot_scene::{Camera2d, View2d, convert};
 use super::MecanumBase;
 
 /// The wheels' colours, FL, FR, RR, RL.
-const WHEELS: [Color32; 4] = [
+pub(super) const WHEELS: [Color32; 4] = [
     Color32::from_rgb(230, 120, 60),
     Color32::from_rgb(90, 160, 240),
     Color32::from_rgb(120, 200, 120),

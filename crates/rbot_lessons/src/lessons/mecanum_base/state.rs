@@ -5,7 +5,7 @@ use rbot_core::mecanum::homework18::{Mission, MissionConfig};
 use crate::url_state::{ChangedParams, ParamIssue, Query, read_choice, read_number, read_param};
 
 use super::{
-    ACCEL_RANGE, KD_RANGE, KP_RANGE, MecanumBase, Mode, SIDE_RANGE, SPEED_RANGE, TORQUE_RANGE,
+    ACCEL_RANGE, KD_RANGE, KP_RANGE, MecanumBase, Mode, SIDE_RANGE, SPEED_RANGE, TORQUE_RANGE, View,
 };
 
 fn read_whole(
@@ -46,8 +46,13 @@ impl MecanumBase {
         out.number("tmax", c.params.torque_limit, dc.params.torque_limit);
         out.number("t", self.shown, 0.0);
         out.text("mode", self.mode.slug().to_owned(), "goal");
+        out.text("view", self.view.slug().to_owned(), "top");
         out.seed(self.seed);
-        out.into_pairs()
+        let mut pairs = out.into_pairs();
+        if let Some(c) = &self.camera3d {
+            crate::space::push_camera(&mut pairs, c, &super::home_camera());
+        }
+        pairs
     }
 
     /// The body of `Lesson::apply_query` after the reset; the mission is simulated to `t=`.
@@ -106,6 +111,11 @@ impl MecanumBase {
         if let Some(m) = read_choice(query, "mode", &modes, &mut issues) {
             self.mode = m;
         }
+        let views = [View::Top, View::Robot3d].map(|v| (v.slug(), v));
+        if let Some(v) = read_choice(query, "view", &views, &mut issues) {
+            self.view = v;
+        }
+        self.camera3d = crate::space::read_moved_camera(query, &super::home_camera(), &mut issues);
         self.seed.read_param(query, &mut issues);
         issues
     }
