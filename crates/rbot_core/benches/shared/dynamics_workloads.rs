@@ -105,6 +105,10 @@ impl DynamicsRobot {
 
     /// The checksums pinocchio's program prints for the same robot: the sums, over the states, of
     /// every entry of `M`, of `τ` from RNEA and of `θ̈` from ABA.
+    #[allow(
+        dead_code,
+        reason = "only the native bench writes the checksums; rbot_bench_wasm includes this file too"
+    )]
     pub fn checksums(&self) -> [f64; 3] {
         let g = Vector3::from(GRAVITY);
         let f = Vector6::zeros();
