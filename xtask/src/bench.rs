@@ -479,7 +479,7 @@ fn dynamics_rounds(rerun: bool) -> Result<(Timings, Option<pinocchio::PeerResult
         }
     };
     let mut ours = read_ours();
-    let Some(peer) = pinocchio::prepare()? else {
+    let Some(peer) = pinocchio::prepare() else {
         return Ok((ours, None));
     };
     if !rerun {
@@ -509,9 +509,9 @@ fn dynamics_rounds(rerun: bool) -> Result<(Timings, Option<pinocchio::PeerResult
     ))
 }
 
-/// rbot_core (`native`, ns per call) against pinocchio (when `peer` ran) and in wasm. Fails if the
-/// two programs' checksums differ by more than 10⁻⁹ relative: then they did not compute the same
-/// dynamics.
+/// rbot_core (`native`, ns per call) against pinocchio (when `peer` ran) and in wasm. Fails if a
+/// workload's checksum is missing on either side, is not finite, or differs by more than 10⁻⁹
+/// relative: then the two programs did not compute the same dynamics.
 fn print_dynamics_table(
     native: &[(String, f64)],
     opt3: &[(String, f64)],
@@ -522,14 +522,21 @@ fn print_dynamics_table(
     if let Some(peer) = peer {
         let ours = std::fs::read_to_string(dir.join(DYNAMICS_CHECKSUMS_FILE)).unwrap_or_default();
         let ours = pinocchio::parse(&ours, "check");
-        for (name, theirs) in &peer.checksums {
+        for &name in DYNAMICS_WORKLOADS {
             let Some(mine) = lookup(&ours, name) else {
                 return Err(format!(
                     "no rbot_core checksum for {name} in {} (run without --no-criterion)",
                     dir.join(DYNAMICS_CHECKSUMS_FILE).display()
                 ));
             };
-            if (mine - theirs).abs() > 1e-9 * theirs.abs().max(1.0) {
+            let Some(theirs) = lookup(&peer.checksums, name) else {
+                return Err(format!("pinocchio printed no checksum for {name}"));
+            };
+            // NaN (a workload that returned an error) fails here too.
+            let agree = mine.is_finite()
+                && theirs.is_finite()
+                && (mine - theirs).abs() <= 1e-9 * theirs.abs().max(1.0);
+            if !agree {
                 return Err(format!(
                     "rbot_core and pinocchio disagree on {name}: {mine} against {theirs}"
                 ));

@@ -33,26 +33,41 @@ pub struct Peer {
     program: PathBuf,
 }
 
-/// Builds the peer when needed; `Ok(None)` with a printed note when this machine has no `g++` or
-/// no `python3`.
-pub fn prepare() -> Result<Option<Peer>, String> {
+/// Builds the peer when needed. When this machine has no `g++` or no `python3`, or setting the peer
+/// up fails (no network for pip, no `sudo` for Eigen), prints why and returns `None`: the rest of
+/// the bench goes on without the peer.
+pub fn prepare() -> Option<Peer> {
     if output("g++", &["--version"]).is_none() {
         println!("bench: no g++ on this machine, so pinocchio is not timed (install g++)");
-        return Ok(None);
+        return None;
     }
     if output("python3", &["--version"]).is_none() {
         println!("bench: no python3 on this machine, so pinocchio is not installed or timed");
-        return Ok(None);
+        return None;
     }
-    tools::ensure_debian(&["libeigen3-dev"])?;
+    match build() {
+        Ok(peer) => Some(peer),
+        Err(e) => {
+            println!("bench: pinocchio is not timed: setting it up failed: {e}");
+            None
+        }
+    }
+}
+
+fn build() -> Result<Peer, String> {
+    // Eigen's headers, and venv for a Debian python3 (a no-op where venv is already there).
+    tools::ensure_debian(&["libeigen3-dev", "python3-venv"])?;
     let dir = util::target_dir().join("pinocchio");
     let prefix = ensure_venv(&dir)?;
-    let program = dir.join("dynamics");
+    // Named by the pin release, so another release is another program; rebuilt when the source or
+    // this xtask (which holds the compile flags) is newer.
+    let program = dir.join(format!("dynamics-pin-{PIN_VERSION}"));
     let source = util::root().join("crates/rbot_core/benches/pinocchio/dynamics.cpp");
-    if is_stale(&program, &source) {
+    let xtask = std::env::current_exe().unwrap_or_default();
+    if is_stale(&program, &source) || is_stale(&program, &xtask) {
         compile(&source, &prefix, &program)?;
     }
-    Ok(Some(Peer { program }))
+    Ok(Peer { program })
 }
 
 impl Peer {
