@@ -574,7 +574,7 @@ impl Chain {
             };
             d[i] = self.fast.axis_dot(i, &u_vec[i]);
             u[i] = tau[i] - self.fast.axis_dot(i, &bias[i]);
-            let scale = 1.0 + inertia[i].amax();
+            let scale = 1.0 + inertia[i].norm();
             if d[i].is_nan() || d[i] <= 1e-14 * scale {
                 return Err(DynamicsError::SingularMassMatrix);
             }
