@@ -3,7 +3,8 @@
 // with the mouse changes the picture, the shown value and the address bar, widgets mount in a course
 // page and in an iframe, bad URLs are reported in the UI, a panic shows the error overlay, every
 // chapter-3 lesson's 3D view draws and orbits, the graph search runs to its plan, homework 18's
-// mission reaches its goal and the double pendulum's integrators differ in energy.
+// mission reaches its goal (then shows the robot in 3D), the Panda's dynamics follow a joint slider
+// and the double pendulum's integrators differ in energy.
 // Every wait polls for about 20 s before it fails: `cargo xtask test` runs these tests alongside its
 // native steps, so on a 2-core machine the page may draw only a few frames a second.
 import { after, before, test } from "node:test";
@@ -329,6 +330,38 @@ test("mecanum_base: homework 18 runs to the goal in the browser without touching
   const stats = pixelStats(crop(in3d, views[0]));
   assert.ok(stats.colours >= 24 && stats.nonBackground > 0.02, `the 3D view shows the robot: ${JSON.stringify(stats)}`);
   assert.match(new URL(page.url()).search, /view=3d/, "the view is in the address bar");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("manipulator_dynamics: the Panda's torques in the browser follow a joint slider", async () => {
+  const { page, context, problems } = await open(browser, `${base}/index.html?lesson=manipulator_dynamics&robot=panda`);
+  await waitForApp(page);
+  const canvas = page.locator("#rbot-canvas");
+  const before = await waitForDrawn(canvas);
+  const widgets = await inspect(page);
+  const all = await widgets();
+  const views = all.filter((w) => w.role === "Canvas");
+  assert.ok(views.length >= 1, "the lesson has a 3D view");
+  const stats = pixelStats(crop(before, views[0]));
+  assert.ok(stats.colours >= 24 && stats.nonBackground > 0.02, `the 3D view shows the arm: ${JSON.stringify(stats)}`);
+  // Drag joint 2's target to the left: the move, its torques and their plot change.
+  const slider = findWidget(all, "Slider", "θ2 (panda_joint2)");
+  const box = await canvas.boundingBox();
+  const y = box.y + slider.y + slider.h / 2;
+  await page.mouse.move(box.x + slider.x + slider.w * 0.45, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + slider.x + slider.w * 0.1, y, { steps: 4 });
+  await page.mouse.up();
+  let q;
+  for (let i = 0; i < 200 && !q; i++) {
+    q = new URL(page.url()).searchParams.get("q");
+    if (!q) await new Promise((ok) => setTimeout(ok, 100));
+  }
+  assert.ok(q, `the target pose is in the address bar: ${page.url()}`);
+  const after = await canvas.screenshot();
+  await saveArtifact("manipulator_dynamics-panda.png", after);
+  assert.ok(pixelDiff(before, after) > 2000, "the arm, the tables and the plot are redrawn");
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -88,8 +88,21 @@ impl MecanumBase {
             .as_ref()
             .filter(|_| driving)
             .map(homework18::Drive::pose);
-        let Ok(m) = self.mission() else { return };
-        let Some(pose) = drive_pose.or(sample_pose) else {
+        let m = match self.mission() {
+            Ok(m) => m,
+            Err(e) => {
+                crate::widgets::notice_ui(
+                    ui,
+                    crate::widgets::Notice::Error,
+                    &format!("Nothing to show in 3D: {e}"),
+                );
+                return;
+            }
+        };
+        let Some(pose) = drive_pose
+            .or(sample_pose)
+            .filter(|p| p.iter().all(|x| x.is_finite()))
+        else {
             return;
         };
         let touched = if driving {
