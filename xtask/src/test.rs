@@ -110,7 +110,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     let site = web::default_site_dir();
     println!(
-        "\n==== web build (release), then the browser end-to-end tests and clippy for wasm32: started alongside the next steps; their log follows later ===="
+        "\n==== web build (release), then the browser end-to-end tests: started alongside the next steps; their log follows later ===="
     );
     let web_job = {
         let site = site.clone();
@@ -134,12 +134,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
         &mut browser_unit_tests,
     );
     println!(
-        "\n==== web build (release), then the browser end-to-end tests and clippy for wasm32 (ran alongside the steps above) ===="
+        "\n==== web build (release), then the browser end-to-end tests (ran alongside the steps above) ===="
     );
     let chain = web_job.join().unwrap_or_else(|_| WebChain {
         build: (Err("the web build thread panicked".to_owned()), 0.0),
         end_to_end: None,
-        wasm_clippy: (Err("the web build thread panicked".to_owned()), 0.0),
         log: String::new(),
     });
     print!("{}", chain.log);
@@ -162,12 +161,6 @@ pub fn run(args: &[String]) -> Result<(), String> {
         }
         None => steps_skipped("browser end-to-end: skipped because the web build failed"),
     }
-    let (result, secs) = chain.wasm_clippy;
-    r.record(
-        "clippy -D warnings (wasm32, browser-safe APIs; after the end-to-end tests)",
-        result,
-        secs,
-    );
     r.summary(started)
 }
 
@@ -185,8 +178,7 @@ fn yield_to_web_build() {
         .status();
 }
 
-/// Steps 2: formatting, the layering check and the native clippy (the browser's is on the web
-/// chain: [`wasm_clippy`]).
+/// Steps 2: formatting, the layering check and clippy, native and for the browser.
 fn static_checks(r: &mut Runner) {
     r.step("rustfmt", &mut || {
         cargo_step(&["fmt", "--all", "--", "--check"], &[], "formatted")
@@ -203,37 +195,35 @@ fn static_checks(r: &mut Runner) {
             exec(c).map(|()| "clean".to_owned())
         },
     );
-}
-
-/// Clippy for the browser (wasm32, the browser-safe API list of `xtask/clippy_wasm`), on the web
-/// chain's thread after the end-to-end tests, with its own target folder (`target/wasm-clippy`) so
-/// that it never waits on the native build's cargo lock: the web chain ends minutes before the
-/// native steps, so this check costs the run no wall-clock time of its own.
-fn wasm_clippy(log: &mut String) -> Result<String, String> {
-    let mut c = cargo();
-    c.args([
-        "clippy",
-        "-p",
-        "rbot_app",
-        "-p",
-        "rbot_lessons",
-        "-p",
-        "rbot_scene",
-        "-p",
-        "rbot_core",
-        "--lib",
-        "--target",
-        "wasm32-unknown-unknown",
-        "--",
-        "-D",
-        "warnings",
-    ])
-    .env(
-        "CLIPPY_CONF_DIR",
-        util::root().join("xtask/clippy_wasm").into_os_string(),
-    )
-    .env("CARGO_TARGET_DIR", util::target_dir().join("wasm-clippy"));
-    util::run_logged(c, log).map(|()| "clean".to_owned())
+    r.step(
+        "clippy -D warnings (wasm32, browser-safe APIs)",
+        &mut || {
+            cargo_step(
+                &[
+                    "clippy",
+                    "-p",
+                    "rbot_app",
+                    "-p",
+                    "rbot_lessons",
+                    "-p",
+                    "rbot_scene",
+                    "-p",
+                    "rbot_core",
+                    "--lib",
+                    "--target",
+                    "wasm32-unknown-unknown",
+                    "--",
+                    "-D",
+                    "warnings",
+                ],
+                &[(
+                    "CLIPPY_CONF_DIR",
+                    util::root().join("xtask/clippy_wasm").into_os_string(),
+                )],
+                "clean",
+            )
+        },
+    );
 }
 
 /// The environment that makes cargo compile the workspace's own crates with `clippy-driver`
@@ -391,7 +381,6 @@ fn browser_unit_tests() -> Result<String, String> {
 struct WebChain {
     build: (Result<(), String>, f64),
     end_to_end: Option<(Result<String, String>, f64)>,
-    wasm_clippy: (Result<String, String>, f64),
     log: String,
 }
 
@@ -404,12 +393,9 @@ fn web_chain(site: &std::path::Path) -> WebChain {
         log.push_str("\n---- browser end-to-end (playwright-core + Chromium) ----\n");
         timed(|| end_to_end(site, &mut log))
     });
-    log.push_str("\n---- clippy -D warnings (wasm32, browser-safe APIs) ----\n");
-    let wasm_clippy = timed(|| wasm_clippy(&mut log));
     WebChain {
         build,
         end_to_end,
-        wasm_clippy,
         log,
     }
 }
