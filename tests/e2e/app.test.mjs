@@ -48,6 +48,27 @@ test("index.html draws the app with no console errors", async () => {
   await context.close();
 });
 
+/** Drags `slider` (an AccessKit widget of the canvas) with the mouse from `from` to `to` of its width. */
+async function dragSlider(page, canvas, slider, from, to) {
+  const box = await canvas.boundingBox();
+  const y = box.y + slider.y + slider.h / 2;
+  await page.mouse.move(box.x + slider.x + slider.w * from, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + slider.x + slider.w * to, y, { steps: 4 });
+  await page.mouse.up();
+  return box;
+}
+
+/** Polls the address bar until it has the parameter `name` (about 20 s), and returns its value. */
+async function waitForParam(page, name) {
+  let value;
+  for (let i = 0; i < 200 && !value; i++) {
+    value = new URL(page.url()).searchParams.get(name);
+    if (!value) await new Promise((ok) => setTimeout(ok, 100));
+  }
+  return value;
+}
+
 test("a lesson opens by URL and dragging a joint slider changes the picture and the values", async () => {
   const { page, context, problems } = await open(browser, `${base}/index.html?lesson=manipulability_planar&robot=3r&q=0,90,0`);
   await waitForApp(page);
@@ -62,12 +83,7 @@ test("a lesson opens by URL and dragging a joint slider changes the picture and 
   const wBefore = findWidget(all, "Label", "w = √det(J Jᵀ)").value;
   assert.equal(wBefore, "2.236", "w = √5 for unit links at θ2 = 90°");
 
-  const box = await canvas.boundingBox();
-  const y = box.y + slider.y + slider.h / 2;
-  await page.mouse.move(box.x + slider.x + slider.w * 0.5, y);
-  await page.mouse.down();
-  await page.mouse.move(box.x + slider.x + slider.w * 0.15, y, { steps: 4 });
-  await page.mouse.up();
+  await dragSlider(page, canvas, slider, 0.5, 0.15);
 
   // Wait until the view has settled: two reads in a row agree and the address bar has caught up.
   let changed;
@@ -347,17 +363,8 @@ test("manipulator_dynamics: the Panda's torques in the browser follow a joint sl
   assert.ok(stats.colours >= 24 && stats.nonBackground > 0.02, `the 3D view shows the arm: ${JSON.stringify(stats)}`);
   // Drag joint 2's target to the left: the move, its torques and their plot change.
   const slider = findWidget(all, "Slider", "θ2 (panda_joint2)");
-  const box = await canvas.boundingBox();
-  const y = box.y + slider.y + slider.h / 2;
-  await page.mouse.move(box.x + slider.x + slider.w * 0.45, y);
-  await page.mouse.down();
-  await page.mouse.move(box.x + slider.x + slider.w * 0.1, y, { steps: 4 });
-  await page.mouse.up();
-  let q;
-  for (let i = 0; i < 200 && !q; i++) {
-    q = new URL(page.url()).searchParams.get("q");
-    if (!q) await new Promise((ok) => setTimeout(ok, 100));
-  }
+  await dragSlider(page, canvas, slider, 0.45, 0.1);
+  const q = await waitForParam(page, "q");
   assert.ok(q, `the target pose is in the address bar: ${page.url()}`);
   const after = await canvas.screenshot();
   await saveArtifact("manipulator_dynamics-panda.png", after);
@@ -401,17 +408,8 @@ test("forward_kinematics: dragging a joint slider moves the robot, and a URDF fi
 
   // Drag the base joint's slider to the left.
   const slider = findWidget(all, "Slider", "θ1 (shoulder_pan)");
-  const box = await canvas.boundingBox();
-  const y = box.y + slider.y + slider.h / 2;
-  await page.mouse.move(box.x + slider.x + slider.w * 0.58, y);
-  await page.mouse.down();
-  await page.mouse.move(box.x + slider.x + slider.w * 0.2, y, { steps: 4 });
-  await page.mouse.up();
-  let q;
-  for (let i = 0; i < 200 && !q; i++) {
-    q = new URL(page.url()).searchParams.get("q");
-    if (!q) await new Promise((ok) => setTimeout(ok, 100));
-  }
+  const box = await dragSlider(page, canvas, slider, 0.58, 0.2);
+  const q = await waitForParam(page, "q");
   assert.ok(q, `the joint values are in the address bar: ${page.url()}`);
   all = await widgets();
   assert.notEqual(findWidget(all, "Label", "tool position p").value, position, "the tool moved");
