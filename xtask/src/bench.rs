@@ -207,20 +207,7 @@ fn wasm_workloads(profile_args: &[&str], label: &str) -> Result<Vec<(String, f64
     if !ok {
         return Err("the wasm benchmark failed under node".to_owned());
     }
-    Ok(parse_wasm_output(&out))
-}
-
-/// `wasm <name> <ns>` lines.
-fn parse_wasm_output(out: &str) -> Vec<(String, f64)> {
-    out.lines()
-        .filter_map(|l| {
-            let mut parts = l.split_whitespace();
-            (parts.next()? == "wasm").then_some(())?;
-            let name = parts.next()?.to_owned();
-            let ns = parts.next()?.parse::<f64>().ok()?;
-            Some((name, ns))
-        })
-        .collect()
+    Ok(util::prefixed_values(&out, "wasm"))
 }
 
 fn lookup(results: &[(String, f64)], name: &str) -> Option<f64> {
@@ -521,7 +508,7 @@ fn print_dynamics_table(
     let dir = criterion_dir();
     if let Some(peer) = peer {
         let ours = std::fs::read_to_string(dir.join(DYNAMICS_CHECKSUMS_FILE)).unwrap_or_default();
-        let ours = pinocchio::parse(&ours, "check");
+        let ours = util::prefixed_values(&ours, "check");
         for &name in DYNAMICS_WORKLOADS {
             let Some(mine) = lookup(&ours, name) else {
                 return Err(format!(
@@ -639,7 +626,8 @@ fn gzip9_len(path: &Path) -> Result<u64, String> {
 
 #[cfg(test)]
 mod tests {
-    use super::{IkSuccess, fmt_time, median_point_estimate, parse_ik_success, parse_wasm_output};
+    use super::{IkSuccess, fmt_time, median_point_estimate, parse_ik_success};
+    use crate::util::prefixed_values;
 
     #[test]
     fn reads_criterion_median_and_node_lines() {
@@ -648,7 +636,7 @@ mod tests {
         assert_eq!(median_point_estimate("{}"), None);
         let out = "noise\nwasm exp3 46.77\nwasm log3 x\nwasm adjoint 12.5\n";
         assert_eq!(
-            parse_wasm_output(out),
+            prefixed_values(out, "wasm"),
             vec![("exp3".to_owned(), 46.77), ("adjoint".to_owned(), 12.5)]
         );
     }

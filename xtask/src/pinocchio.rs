@@ -80,23 +80,10 @@ impl Peer {
             return Err("the pinocchio benchmark failed".to_owned());
         }
         Ok(PeerResults {
-            timings: parse(&out, "pinocchio"),
-            checksums: parse(&out, "check"),
+            timings: util::prefixed_values(&out, "pinocchio"),
+            checksums: util::prefixed_values(&out, "check"),
         })
     }
-}
-
-/// `<prefix> <name> <value>` lines.
-pub fn parse(out: &str, prefix: &str) -> Vec<(String, f64)> {
-    out.lines()
-        .filter_map(|l| {
-            let mut parts = l.split_whitespace();
-            (parts.next()? == prefix).then_some(())?;
-            let name = parts.next()?.to_owned();
-            let value = parts.next()?.parse::<f64>().ok()?;
-            Some((name, value))
-        })
-        .collect()
 }
 
 /// The virtual environment with `pin` installed; returns its `cmeel.prefix` folder.

@@ -195,3 +195,17 @@ pub fn copy_dir(from: &Path, to: &Path) -> Result<(), String> {
     }
     Ok(())
 }
+
+/// `(name, value)` of each `<prefix> <name> <value>` line of a benchmark program's output (the
+/// wasm workloads under node, pinocchio's timings and checksums); other lines are skipped.
+pub fn prefixed_values(out: &str, prefix: &str) -> Vec<(String, f64)> {
+    out.lines()
+        .filter_map(|l| {
+            let mut parts = l.split_whitespace();
+            (parts.next()? == prefix).then_some(())?;
+            let name = parts.next()?.to_owned();
+            let value = parts.next()?.parse::<f64>().ok()?;
+            Some((name, value))
+        })
+        .collect()
+}
