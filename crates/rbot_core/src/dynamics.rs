@@ -118,6 +118,14 @@ impl JointFrames {
         }
     }
 
+    /// `G'ᵢ V`, by the rigid body's form when every link has one.
+    fn inertia_times(&self, i: usize, v: &Vector6<f64>) -> Vector6<f64> {
+        match &self.rigid {
+            Some(bodies) => bodies[i].apply(v),
+            None => self.inertias[i] * v,
+        }
+    }
+
     /// `A'ᵢ · F`, one entry of `F` for a revolute or prismatic joint.
     fn axis_dot(&self, i: usize, f: &Vector6<f64>) -> f64 {
         match self.unit_axes[i] {
@@ -371,15 +379,9 @@ impl Chain {
         let mut tau = DVector::zeros(n);
         let mut f = *ftip;
         for i in (0..n).rev() {
-            let (momentum, inertial) = match &self.fast.rigid {
-                Some(bodies) => (bodies[i].apply(&twists[i]), bodies[i].apply(&accels[i])),
-                None => (
-                    self.fast.inertias[i] * twists[i],
-                    self.fast.inertias[i] * accels[i],
-                ),
-            };
+            let momentum = self.fast.inertia_times(i, &twists[i]);
             f = t[i + 1].force_back(&f)
-                + inertial
+                + self.fast.inertia_times(i, &accels[i])
                 + spatial::minus_ad_transpose(&twists[i], &momentum);
             tau[i] = self.fast.axis_dot(i, &f);
         }
@@ -556,11 +558,7 @@ impl Chain {
         let mut inertia = self.fast.inertias.clone();
         let mut bias: Vec<Vector6<f64>> = (0..n)
             .map(|i| {
-                let momentum = match &self.fast.rigid {
-                    Some(bodies) => bodies[i].apply(&twists[i]),
-                    None => self.fast.inertias[i] * twists[i],
-                };
-                spatial::minus_ad_transpose(&twists[i], &momentum)
+                spatial::minus_ad_transpose(&twists[i], &self.fast.inertia_times(i, &twists[i]))
             })
             .collect();
         bias[n - 1] += x[n].force_back(ftip);
