@@ -4,7 +4,7 @@
 //! the `cam=` parameter).
 
 use egui::{Color32, Ui, Vec2 as EVec2};
-use nalgebra::{Matrix3, Matrix4, Vector3};
+use nalgebra::{Matrix4, Vector3};
 use rbot_core::kinematics::{self, ChainState};
 use rbot_core::mecanum::Mecanum;
 use rbot_core::mecanum::homework18::{self, CELL, FOOTPRINT};
@@ -45,17 +45,7 @@ pub fn home_camera() -> OrbitCamera {
 
 /// `T_{sb}` of the planar pose `(x, y, φ)`.
 fn world_from_base(pose: &Vector3<f64>) -> Matrix4<f64> {
-    let r = Matrix3::new(
-        pose.z.cos(),
-        -pose.z.sin(),
-        0.0,
-        pose.z.sin(),
-        pose.z.cos(),
-        0.0,
-        0.0,
-        0.0,
-        1.0,
-    );
+    let r = rbot_core::robot::rotation_about(&Vector3::z(), pose.z);
     rbot_core::se3::from_parts(&r, &Vector3::new(pose.x, pose.y, 0.0))
 }
 
