@@ -31,9 +31,13 @@
 //! in a frame per joint with z along its axis and the origin on it (as pinocchio does): there a
 //! revolute joint's screw is `[e_z; 0]`, its exponential a turn about z, and a screw's dot product
 //! one entry; transforms are kept as rotation and translation and applied to twists, wrenches and
-//! inertias by their block formulas instead of 6 × 6 adjoints. The answers do not depend on the
-//! frames (`τᵢ = Fᵢᵀ Aᵢ` and `M` are invariants); `cargo xtask bench` times them against pinocchio
-//! (BENCHMARKS.md).
+//! inertias by their block formulas instead of 6 × 6 adjoints. Inverse dynamics works link by
+//! link in those frames; the mass matrix and ABA put every link in one frame (that of the first
+//! joint now, as pinocchio's `WORLD` convention does with the base), where twists add, composite
+//! inertias sum without moves and nothing 6 × 6 is carried from link to link. The answers do not
+//! depend on the frames (`τᵢ = Fᵢᵀ Aᵢ`, `M` and `θ̈` are invariants); `cargo xtask bench` times
+//! them against pinocchio (BENCHMARKS.md). Scratch space for up to 8 joints is on the stack, so a
+//! call allocates only its result.
 //!
 //! Nothing here panics or returns `NaN` for bad input: wrong sizes and non-finite numbers are a
 //! [`DynamicsError`] that says which argument is wrong; a mass matrix that is not positive definite
@@ -58,6 +62,8 @@ struct JointFrames {
     /// `Cᵢ = Kᵢ⁻¹ M_{i−1,i}⁻¹ K_{i−1}` for i = 1 … n + 1 (`K₀ = K_{n+1} = 1`), so that
     /// `T'_{i,i−1} = e^{−[A'ᵢ]θᵢ} Cᵢ` in the joint frames.
     consts: Vec<Xform>,
+    /// `Cᵢ⁻¹`, so that the joint frame `{jᵢ}` sits at `T'_{i−1,i} = Cᵢ⁻¹ e^{[A'ᵢ]θᵢ}` in its parent's.
+    consts_inv: Vec<Xform>,
     /// `A'ᵢ = Ad_{Kᵢ⁻¹} Aᵢ`.
     axes: Vec<Vector6<f64>>,
     /// `Some(k)` when `A'ᵢ` is the unit vector `e_k` (revolute: 2, prismatic: 5), so that
@@ -68,8 +74,6 @@ struct JointFrames {
     /// The `G'ᵢ` as rigid bodies' inertias (mass, first moment, rotational inertia), when every
     /// `Gᵢ` is one: the composite-rigid-body algorithm then sums bodies, not 6 × 6 matrices.
     rigid: Option<Vec<RigidInertia>>,
-    /// Every `Gᵢ` symmetric, so the articulated inertias are too (half the work to move them).
-    symmetric: bool,
 }
 
 impl JointFrames {
@@ -84,7 +88,7 @@ impl JointFrames {
                 frames[i - 1].0
             }
         };
-        let consts = (1..=n + 1)
+        let consts: Vec<Xform> = (1..=n + 1)
             .map(|i| {
                 k(i).inverse()
                     .then(&Xform::from_matrix(&home_inv[i - 1]))
@@ -97,6 +101,7 @@ impl JointFrames {
             .map(|(g, (k, _, _))| RigidInertia::from_matrix(g).map(|b| b.seen_from(k)))
             .collect();
         Self {
+            consts_inv: consts.iter().map(Xform::inverse).collect(),
             consts,
             inertias: inertias
                 .iter()
@@ -104,7 +109,6 @@ impl JointFrames {
                 .map(|(g, (k, _, _))| k.congruence(g))
                 .collect(),
             rigid,
-            symmetric: inertias.iter().all(|g| *g == g.transpose()),
             axes: frames.iter().map(|f| f.2).collect(),
             unit_axes: frames
                 .iter()
@@ -132,6 +136,17 @@ impl JointFrames {
             Some(k) => f[k],
             None => self.axes[i].dot(f),
         }
+    }
+}
+
+/// `work` on `n` copies of `fill`: in an array on the stack for up to 8 joints (every preset and
+/// bundled robot), in a `Vec` beyond, so the algorithms allocate nothing per call but their result.
+fn with_scratch<T: Copy, R>(n: usize, fill: T, work: impl FnOnce(&mut [T]) -> R) -> R {
+    if n <= 8 {
+        let mut on_stack = [fill; 8];
+        work(&mut on_stack[..n])
+    } else {
+        work(&mut vec![fill; n])
     }
 }
 
@@ -364,54 +379,54 @@ impl Chain {
         self.check_state(theta, dtheta, g, ftip)?;
         self.joint_vector("θ̈", ddtheta)?;
         let n = self.dof();
-        let t = self.link_xforms(theta);
-        let mut twists = Vec::with_capacity(n);
-        let mut accels = Vec::with_capacity(n);
-        let mut v = Vector6::zeros();
-        let mut vd = se3::stack(&Vector3::zeros(), &(-g));
-        for i in 0..n {
-            let a = &self.fast.axes[i];
-            v = t[i].motion(&v) + a * dtheta[i];
-            vd = t[i].motion(&vd) + spatial::ad(&v, a) * dtheta[i] + a * ddtheta[i];
-            twists.push(v);
-            accels.push(vd);
-        }
+        let f = &self.fast;
+        let zero = Vector6::zeros();
         let mut tau = DVector::zeros(n);
-        let mut f = *ftip;
-        for i in (0..n).rev() {
-            let momentum = self.fast.inertia_times(i, &twists[i]);
-            f = t[i + 1].force_back(&f)
-                + self.fast.inertia_times(i, &accels[i])
-                + spatial::minus_ad_transpose(&twists[i], &momentum);
-            tau[i] = self.fast.axis_dot(i, &f);
-        }
+        // Per link: T_{i,i−1}, Vᵢ, V̇ᵢ.
+        with_scratch(n, (Xform::identity(), zero, zero), |links| {
+            let mut v = Vector6::zeros();
+            let mut vd = se3::stack(&Vector3::zeros(), &(-g));
+            for (i, link) in links.iter_mut().enumerate() {
+                let t = f.exp[i].then(theta[i], &f.consts[i]);
+                let a = &f.axes[i];
+                v = t.motion(&v) + a * dtheta[i];
+                vd = t.motion(&vd) + spatial::ad(&v, a) * dtheta[i] + a * ddtheta[i];
+                *link = (t, v, vd);
+            }
+            let mut wrench = *ftip;
+            let mut outer = f.consts[n];
+            for i in (0..n).rev() {
+                let (t, v, vd) = &links[i];
+                let momentum = f.inertia_times(i, v);
+                wrench = outer.force_back(&wrench)
+                    + f.inertia_times(i, vd)
+                    + spatial::minus_ad_transpose(v, &momentum);
+                tau[i] = f.axis_dot(i, &wrench);
+                outer = *t;
+            }
+        });
         Ok(tau)
     }
 
     /// The mass matrix `M(θ)` by the composite-rigid-body algorithm: the composite inertia of links
     /// `i … n` in `{i}` is `Iᶜᵢ = Gᵢ + Ad_{T_{i+1,i}}ᵀ Iᶜ_{i+1} Ad_{T_{i+1,i}}`; then
     /// `M_{ii} = Aᵢᵀ Iᶜᵢ Aᵢ` and, carrying the wrench `Fᵢ = Iᶜᵢ Aᵢ` inward,
-    /// `M_{ji} = M_{ij} = Aⱼᵀ Ad_{T_{i,j}}ᵀ Fᵢ` for `j < i`. Symmetric by construction.
+    /// `M_{ji} = M_{ij} = Aⱼᵀ Ad_{T_{i,j}}ᵀ Fᵢ` for `j < i`. Symmetric by construction. When every
+    /// `Gᵢ` is a rigid body's (every preset and URDF robot), the same sums run in one frame for all
+    /// links instead, where composite bodies add without moves and `M_{ji}` is a dot product
+    /// (`mass_matrix_of_bodies`); the answer is the same to rounding.
     ///
     /// # Errors
     /// `θ` of the wrong length or non-finite.
     pub fn mass_matrix(&self, theta: &DVector<f64>) -> Result<DMatrix<f64>, DynamicsError> {
         self.joint_vector("θ", theta)?;
         let n = self.dof();
+        if let Some(bodies) = &self.fast.rigid {
+            return Ok(self.mass_matrix_of_bodies(theta, bodies));
+        }
         let x = self.link_xforms(theta);
-        // F_i = Iᶜᵢ Aᵢ, from composite rigid bodies when every link is one.
-        let wrenches: Vec<Vector6<f64>> = if let Some(bodies) = &self.fast.rigid {
-            let mut composite = bodies.clone();
-            for i in (0..n - 1).rev() {
-                let outer = composite[i + 1].seen_from(&x[i + 1]);
-                composite[i].add(&outer);
-            }
-            composite
-                .iter()
-                .zip(&self.fast.axes)
-                .map(|(c, a)| c.apply(a))
-                .collect()
-        } else {
+        // F_i = Iᶜᵢ Aᵢ from composite inertias carried inward link by link.
+        let wrenches: Vec<Vector6<f64>> = {
             let mut composite = self.fast.inertias.clone();
             for i in (0..n - 1).rev() {
                 let outer = x[i + 1].congruence(&composite[i + 1]);
@@ -441,6 +456,48 @@ impl Chain {
             }
         }
         Ok(m)
+    }
+
+    /// The composite-rigid-body algorithm when every link is a rigid body, in one frame for all
+    /// links (as pinocchio's `WORLD` convention), here the first joint's frame `{j₁}`, which moves
+    /// with link 1: `M` does not depend on `θ₁` (its entries are invariants of the frame), so link
+    /// 1 needs no move and `θ₁` no sine. With `Tᵢ` the pose of joint frame `{jᵢ}` in `{j₁}`, each
+    /// link's body `Bᵢ` is moved there once, the composite bodies are plain sums
+    /// `Bᶜᵢ = Bᵢ + Bᶜ_{i+1}`, and with the joint screws there, `Sᵢ = Ad_{Tᵢ} A'ᵢ` (the columns of a
+    /// Jacobian), `M_{ji} = Sⱼᵀ Bᶜᵢ Sᵢ` for `j ≤ i`: dot products, where the link-frame recursion
+    /// moves every wrench `Iᶜᵢ Aᵢ` through each ancestor.
+    fn mass_matrix_of_bodies(&self, theta: &DVector<f64>, bodies: &[RigidInertia]) -> DMatrix<f64> {
+        let n = self.dof();
+        let f = &self.fast;
+        let mut m = DMatrix::zeros(n, n);
+        with_scratch(n, (Vector6::zeros(), RigidInertia::zero()), |links| {
+            // (Sᵢ, Bᵢ) in {j₁}.
+            links[0] = (f.axes[0], bodies[0]);
+            let mut pose = Xform::identity();
+            for (i, link) in links.iter_mut().enumerate().skip(1) {
+                pose = if i == 1 {
+                    f.exp[1].after(&f.consts_inv[1], theta[1])
+                } else {
+                    f.exp[i].after(&pose.then(&f.consts_inv[i]), theta[i])
+                };
+                *link = (
+                    f.exp[i].axis_seen_from(&pose, &f.axes[i]),
+                    bodies[i].moved_to(&pose),
+                );
+            }
+            let entries = m.as_mut_slice();
+            let mut composite = RigidInertia::zero();
+            for i in (0..n).rev() {
+                composite.add(&links[i].1);
+                let f_i = composite.apply(&links[i].0);
+                for (j, (s_j, _)) in links[..=i].iter().enumerate() {
+                    let mij = s_j.dot(&f_i);
+                    entries[i + j * n] = mij;
+                    entries[j + i * n] = mij;
+                }
+            }
+        });
+        m
     }
 
     /// The mass matrix as `M(θ) = Σᵢ Jᵢᵀ Gᵢ Jᵢ`, with `Jᵢ` the body Jacobian of link `i` in `{i}`
@@ -528,13 +585,21 @@ impl Chain {
         finite_accelerations(ddtheta)
     }
 
-    /// Forward dynamics by the articulated-body algorithm (Featherstone), O(n), in the book's
-    /// notation. Outward: `Vᵢ`, and the velocity-product acceleration `cᵢ = ad_{Vᵢ} Aᵢ θ̇ᵢ`. Inward,
-    /// from `Iᴬₙ = Gₙ`, `pᴬₙ = −ad_{Vₙ}ᵀ Gₙ Vₙ + Ad_{T_{n+1,n}}ᵀ F_tip`: `Uᵢ = Iᴬᵢ Aᵢ`,
-    /// `Dᵢ = Aᵢᵀ Uᵢ`, `uᵢ = τᵢ − Aᵢᵀ pᴬᵢ`, and the parent receives
-    /// `Ad_{T_{i,i−1}}ᵀ (Iᴬᵢ − Uᵢ Uᵢᵀ / Dᵢ) Ad_{T_{i,i−1}}` and
-    /// `Ad_{T_{i,i−1}}ᵀ (pᴬᵢ + Iᵃᵢ cᵢ + Uᵢ uᵢ / Dᵢ)`. Outward again from `V̇₀ = [0; −g]`:
-    /// `a = Ad_{T_{i,i−1}} V̇_{i−1} + cᵢ`, `θ̈ᵢ = (uᵢ − Uᵢᵀ a) / Dᵢ`, `V̇ᵢ = a + Aᵢ θ̈ᵢ`.
+    /// Forward dynamics by the articulated-body algorithm (Featherstone), O(n), run in one fixed
+    /// frame for all links (as pinocchio's `WORLD` convention; Featherstone's "spatial" frame),
+    /// where a link's twist is its parent's plus its joint's and nothing has to be moved from link
+    /// to link. The frame is where the first joint's frame `{j₁}` is now, so link 1 needs no move
+    /// and gravity is turned into it (`g' = R₀₁ᵀ g`). With `Tᵢ` the pose of joint frame `{jᵢ}`
+    /// there, `Sᵢ = Ad_{Tᵢ} A'ᵢ` the joint's screw and `Yᵢ = Ad_{Tᵢ⁻¹}ᵀ G'ᵢ Ad_{Tᵢ⁻¹}` its link's
+    /// spatial inertia:
+    ///
+    /// - outward: `Vᵢ = V_{i−1} + Sᵢ θ̇ᵢ` from `V₀ = 0`, and the velocity-product acceleration
+    ///   `cᵢ = ad_{Vᵢ} Sᵢ θ̇ᵢ` (the rate of change of `Sᵢ` times `θ̇ᵢ`);
+    /// - inward, from `Iᴬᵢ = Yᵢ`, `pᴬᵢ = −ad_{Vᵢ}ᵀ Yᵢ Vᵢ` (and the tip wrench moved into `{0}` on
+    ///   the last link): `Uᵢ = Iᴬᵢ Sᵢ`, `Dᵢ = Sᵢᵀ Uᵢ`, `uᵢ = τᵢ − Sᵢᵀ pᴬᵢ`; the parent receives
+    ///   `Iᵃᵢ = Iᴬᵢ − Uᵢ Uᵢᵀ / Dᵢ` and `pᴬᵢ + Iᵃᵢ cᵢ + Uᵢ uᵢ / Dᵢ`;
+    /// - outward again from `V̇₀ = [0; −g']`: `a = V̇_{i−1} + cᵢ`, `θ̈ᵢ = (uᵢ − Uᵢᵀ a) / Dᵢ`,
+    ///   `V̇ᵢ = a + Sᵢ θ̈ᵢ`.
     ///
     /// # Errors
     /// As [`Self::forward_dynamics`]; a joint whose articulated inertia `Dᵢ` is not positive is
@@ -550,50 +615,67 @@ impl Chain {
         self.check_state(theta, dtheta, g, ftip)?;
         self.joint_vector("τ", tau)?;
         let n = self.dof();
-        let x = self.link_xforms(theta);
-        let twists = self.link_twists(&x, dtheta);
-        let bias_acc: Vec<Vector6<f64>> = (0..n)
-            .map(|i| spatial::ad(&twists[i], &self.fast.axes[i]) * dtheta[i])
-            .collect();
-        let mut inertia = self.fast.inertias.clone();
-        let mut bias: Vec<Vector6<f64>> = (0..n)
-            .map(|i| {
-                spatial::minus_ad_transpose(&twists[i], &self.fast.inertia_times(i, &twists[i]))
-            })
-            .collect();
-        bias[n - 1] += x[n].force_back(ftip);
-        let mut u_vec = vec![Vector6::zeros(); n];
-        let mut d = vec![0.0; n];
-        let mut u = vec![0.0; n];
-        for i in (0..n).rev() {
-            u_vec[i] = match self.fast.unit_axes[i] {
-                Some(k) => inertia[i].column(k).into_owned(),
-                None => inertia[i] * self.fast.axes[i],
-            };
-            d[i] = self.fast.axis_dot(i, &u_vec[i]);
-            u[i] = tau[i] - self.fast.axis_dot(i, &bias[i]);
-            let scale = 1.0 + inertia[i].norm();
-            if d[i].is_nan() || d[i] <= 1e-14 * scale {
-                return Err(DynamicsError::SingularMassMatrix);
-            }
-            if i > 0 {
-                let ia = inertia[i] - u_vec[i] * u_vec[i].transpose() / d[i];
-                let pa = bias[i] + ia * bias_acc[i] + u_vec[i] * (u[i] / d[i]);
-                inertia[i - 1] += if self.fast.symmetric {
-                    x[i].congruence_symmetric(&ia)
-                } else {
-                    x[i].congruence(&ia)
-                };
-                bias[i - 1] += x[i].force_back(&pa);
-            }
-        }
+        let f = &self.fast;
+        // The frozen frame is {j₁} (link 1's joint frame now): gravity turned into it, the rest
+        // as in {0}.
+        let base_from_first = f.exp[0].after(&f.consts_inv[0], theta[0]);
+        let gravity = base_from_first.r.tr_mul(g);
+        let zero = Vector6::zeros();
         let mut ddtheta = DVector::zeros(n);
-        let mut vd = se3::stack(&Vector3::zeros(), &(-g));
-        for i in 0..n {
-            let a = x[i].motion(&vd) + bias_acc[i];
-            ddtheta[i] = (u[i] - u_vec[i].dot(&a)) / d[i];
-            vd = a + self.fast.axes[i] * ddtheta[i];
-        }
+        // Per link: (Sᵢ, cᵢ, Iᴬᵢ, pᴬᵢ), then (Uᵢ, Dᵢ, uᵢ).
+        with_scratch(
+            n,
+            ((zero, zero, Matrix6::zeros(), zero), (zero, 0.0, 0.0)),
+            |links| {
+                let mut pose = Xform::identity();
+                let mut v = Vector6::zeros();
+                for (i, (link, _)) in links.iter_mut().enumerate() {
+                    pose = match i {
+                        0 => Xform::identity(),
+                        1 => f.exp[1].after(&f.consts_inv[1], theta[1]),
+                        _ => f.exp[i].after(&pose.then(&f.consts_inv[i]), theta[i]),
+                    };
+                    let s = f.exp[i].axis_seen_from(&pose, &f.axes[i]);
+                    v += s * dtheta[i];
+                    let c = spatial::ad(&v, &s) * dtheta[i];
+                    let (y, momentum) = if let Some(bodies) = &f.rigid {
+                        let body = bodies[i].moved_to(&pose);
+                        (body.matrix(), body.apply(&v))
+                    } else {
+                        let y = pose.inverse().congruence(&f.inertias[i]);
+                        (y, y * v)
+                    };
+                    *link = (s, c, y, spatial::minus_ad_transpose(&v, &momentum));
+                }
+                let tip = pose.then(&f.consts_inv[n]).inverse();
+                links[n - 1].0.3 += tip.force_back(ftip);
+                for i in (0..n).rev() {
+                    let (s, c, ia, pa) = links[i].0;
+                    let u_vec = ia * s;
+                    let d = s.dot(&u_vec);
+                    let u = tau[i] - s.dot(&pa);
+                    let scale = 1.0 + ia.norm();
+                    if d.is_nan() || d <= 1e-14 * scale {
+                        return Err(DynamicsError::SingularMassMatrix);
+                    }
+                    if i > 0 {
+                        let reduced = ia - u_vec * (u_vec.transpose() / d);
+                        let bias = pa + reduced * c + u_vec * (u / d);
+                        let parent = &mut links[i - 1].0;
+                        parent.2 += reduced;
+                        parent.3 += bias;
+                    }
+                    links[i].1 = (u_vec, d, u);
+                }
+                let mut vd = se3::stack(&Vector3::zeros(), &(-gravity));
+                for (i, ((s, c, _, _), (u_vec, d, u))) in links.iter().enumerate() {
+                    let a = vd + c;
+                    ddtheta[i] = (u - u_vec.dot(&a)) / d;
+                    vd = a + s * ddtheta[i];
+                }
+                Ok(())
+            },
+        )?;
         finite_accelerations(ddtheta)
     }
 

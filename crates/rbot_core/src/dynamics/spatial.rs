@@ -16,6 +16,7 @@ pub(super) struct Xform {
 
 impl Xform {
     /// The rotation and translation of a 4 × 4 transform.
+    #[inline]
     pub(super) fn from_matrix(t: &nalgebra::Matrix4<f64>) -> Self {
         Self {
             r: t.fixed_view::<3, 3>(0, 0).into_owned(),
@@ -24,6 +25,7 @@ impl Xform {
     }
 
     /// The identity transform.
+    #[inline]
     pub(super) fn identity() -> Self {
         Self {
             r: Matrix3::identity(),
@@ -32,6 +34,7 @@ impl Xform {
     }
 
     /// `T⁻¹ = (Rᵀ, −Rᵀp)`.
+    #[inline]
     pub(super) fn inverse(&self) -> Self {
         let rt = self.r.transpose();
         Self {
@@ -41,6 +44,7 @@ impl Xform {
     }
 
     /// `T₁ T₂ = (R₁R₂, R₁p₂ + p₁)`.
+    #[inline]
     pub(super) fn then(&self, other: &Self) -> Self {
         Self {
             r: self.r * other.r,
@@ -49,6 +53,7 @@ impl Xform {
     }
 
     /// `Ad_T V = [Rω; p × Rω + Rv]`.
+    #[inline]
     pub(super) fn motion(&self, twist: &Vector6<f64>) -> Vector6<f64> {
         let w = self.r * twist.fixed_rows::<3>(0);
         let v = self.p.cross(&w) + self.r * twist.fixed_rows::<3>(3);
@@ -56,37 +61,16 @@ impl Xform {
     }
 
     /// `Ad_Tᵀ F = [Rᵀ(m − p × f); Rᵀ f]`.
+    #[inline]
     pub(super) fn force_back(&self, wrench: &Vector6<f64>) -> Vector6<f64> {
         let m = wrench.fixed_rows::<3>(0).into_owned();
         let f = wrench.fixed_rows::<3>(3).into_owned();
         se3::stack(&self.r.tr_mul(&(m - self.p.cross(&f))), &self.r.tr_mul(&f))
     }
 
-    /// `Ad_Tᵀ M Ad_T` for a symmetric 6 × 6 `M = [[A, B], [Bᵀ, D]]`: with `P = [p]`,
-    /// `A' = A + BP + (BP)ᵀ − PDP`, `B' = B − PD`, then `[[RᵀA'R, RᵀB'R], [·ᵀ, RᵀDR]]`.
-    pub(super) fn congruence_symmetric(&self, m: &Matrix6<f64>) -> Matrix6<f64> {
-        let a = m.fixed_view::<3, 3>(0, 0).into_owned();
-        let b = m.fixed_view::<3, 3>(0, 3).into_owned();
-        let d = m.fixed_view::<3, 3>(3, 3).into_owned();
-        let p = so3::hat(&self.p);
-        let bp = b * p;
-        let pd = p * d;
-        let a2 = a + bp + bp.transpose() - pd * p;
-        let b2 = b - pd;
-        let rt = self.r.transpose();
-        let a3 = rt * a2 * self.r;
-        let b3 = rt * b2 * self.r;
-        let d3 = rt * d * self.r;
-        let mut out = Matrix6::zeros();
-        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a3);
-        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&b3);
-        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&b3.transpose());
-        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&d3);
-        out
-    }
-
     /// `Ad_Tᵀ M Ad_T` for any 6 × 6 `M = [[A, B], [C, D]]`: `A' = A + BP − PC − PDP`,
     /// `B' = B − PD`, `C' = C + DP`, each block then turned to `Rᵀ · R`.
+    #[inline]
     pub(super) fn congruence(&self, m: &Matrix6<f64>) -> Matrix6<f64> {
         let a = m.fixed_view::<3, 3>(0, 0).into_owned();
         let b = m.fixed_view::<3, 3>(0, 3).into_owned();
@@ -112,6 +96,7 @@ impl Xform {
 }
 
 /// `ad_V W = [ω × ω'; ω × v' + v × ω']` for `V = [ω; v]`, `W = [ω'; v']`.
+#[inline]
 pub(super) fn ad(twist: &Vector6<f64>, other: &Vector6<f64>) -> Vector6<f64> {
     let w = twist.fixed_rows::<3>(0);
     let v = twist.fixed_rows::<3>(3);
@@ -121,6 +106,7 @@ pub(super) fn ad(twist: &Vector6<f64>, other: &Vector6<f64>) -> Vector6<f64> {
 }
 
 /// `−ad_Vᵀ F = [ω × m + v × f; ω × f]` for `V = [ω; v]`, `F = [m; f]`.
+#[inline]
 pub(super) fn minus_ad_transpose(twist: &Vector6<f64>, wrench: &Vector6<f64>) -> Vector6<f64> {
     let w = twist.fixed_rows::<3>(0);
     let v = twist.fixed_rows::<3>(3);
@@ -142,6 +128,7 @@ impl RigidInertia {
     /// `G` read as a rigid body's inertia when it is one, to within `10⁻¹²` of its largest entry:
     /// `I_o` symmetric, the upper-right block skew (`[h]`), the lower-left its transpose and the
     /// lower-right `m 1`. (Products of adjoints leave such round-off in a body's `G`.)
+    #[inline]
     pub(super) fn from_matrix(g: &Matrix6<f64>) -> Option<Self> {
         let i_o = g.fixed_view::<3, 3>(0, 0).into_owned();
         let h_hat = g.fixed_view::<3, 3>(0, 3).into_owned();
@@ -162,8 +149,18 @@ impl RigidInertia {
         })
     }
 
+    /// No body: zero mass, moment and inertia.
+    #[inline]
+    pub(super) fn zero() -> Self {
+        Self {
+            mass: 0.0,
+            moment: Vector3::zeros(),
+            rotational: Matrix3::zeros(),
+        }
+    }
+
     /// The 6 × 6 matrix `G`.
-    #[cfg(test)]
+    #[inline]
     pub(super) fn matrix(&self) -> Matrix6<f64> {
         let h = so3::hat(&self.moment);
         let mut g = Matrix6::zeros();
@@ -176,6 +173,7 @@ impl RigidInertia {
     }
 
     /// `G V = [I_o ω + h × v; m v + ω × h]`.
+    #[inline]
     pub(super) fn apply(&self, twist: &Vector6<f64>) -> Vector6<f64> {
         let w = twist.fixed_rows::<3>(0);
         let v = twist.fixed_rows::<3>(3);
@@ -188,6 +186,7 @@ impl RigidInertia {
     /// `Ad_Tᵀ G Ad_T`: the same body seen from the frame `b` of `T = T_{ab}` (`r_a = R r_b + p`):
     /// `h_b = Rᵀ(h − m p)` and `I_b = Rᵀ (I_o + [h][p] + [p][h] − m[p]²) R`, the inertia about `p`
     /// (the parallel-axis theorem) turned into `b`'s axes; with `[a][b] = b aᵀ − (a·b) 1`.
+    #[inline]
     pub(super) fn seen_from(&self, t: &Xform) -> Self {
         // [h][p] + [p][h] − m[p]² = p uᵀ + u pᵀ − 2(p·u) 1 with u = h − m p / 2.
         let (p, m) = (&t.p, self.mass);
@@ -201,7 +200,40 @@ impl RigidInertia {
         }
     }
 
+    /// The same body in a frame `b` where this body's frame `a` sits at `T = T_{ba}`
+    /// (`r_b = R r_a + p`; the inverse of [`Self::seen_from`]'s argument): `h_b = R h + m p` and
+    /// `I_b = R I_o Rᵀ − (p uᵀ + u pᵀ − 2(p·u) 1)` with `u = R h + m p / 2`, the parallel-axis
+    /// theorem `I_b = R I_o Rᵀ − [Rh][p] − [p][Rh] − m[p]²` written with `[a][b] = b aᵀ − (a·b) 1`.
+    #[inline]
+    pub(super) fn moved_to(&self, t: &Xform) -> Self {
+        let (p, m, r) = (&t.p, self.mass, &t.r);
+        let h = r * self.moment;
+        let u = h + p * (0.5 * m);
+        let two_pu = 2.0 * p.dot(&u);
+        // R I_o Rᵀ is symmetric, and so is the correction: six entries, each
+        // (R I_o)_a · R_b − p_a u_b − u_a p_b (+ 2 p·u on the diagonal), then mirrored.
+        let ri = r * self.rotational;
+        let mut rotational = Matrix3::zeros();
+        for a in 0..3 {
+            for b in a..3 {
+                let rot = ri[(a, 0)] * r[(b, 0)] + ri[(a, 1)] * r[(b, 1)] + ri[(a, 2)] * r[(b, 2)];
+                let mut e = rot - p[a] * u[b] - u[a] * p[b];
+                if a == b {
+                    e += two_pu;
+                }
+                rotational[(a, b)] = e;
+                rotational[(b, a)] = e;
+            }
+        }
+        Self {
+            mass: m,
+            moment: h + p * m,
+            rotational,
+        }
+    }
+
     /// The sum of two bodies' inertias in the same frame.
+    #[inline]
     pub(super) fn add(&mut self, other: &Self) {
         self.mass += other.mass;
         self.moment += other.moment;
@@ -224,6 +256,7 @@ pub(super) enum JointExp {
 impl JointExp {
     /// `e^{−[A]θ} C`. For `Rz(φ)`, `φ = −θ`, only the first two rows of `C` mix:
     /// `r₀' = cos φ r₀ − sin φ r₁`, `r₁' = sin φ r₀ + cos φ r₁`.
+    #[inline]
     pub(super) fn then(&self, theta: f64, c: &Xform) -> Xform {
         match self {
             Self::RevoluteZ => {
@@ -250,12 +283,55 @@ impl JointExp {
     }
 }
 
+impl JointExp {
+    /// `T e^{[A]θ}`, the joint's motion on the right of `T` (the inverse of what
+    /// [`Self::then`] puts on the left). For `Rz(θ)` only the first two columns of `R` mix:
+    /// `r'₀ = cos θ r₀ + sin θ r₁`, `r'₁ = −sin θ r₀ + cos θ r₁`; a prismatic joint moves `p` by
+    /// `θ R e_z`.
+    #[inline]
+    pub(super) fn after(&self, t: &Xform, theta: f64) -> Xform {
+        match self {
+            Self::RevoluteZ => {
+                let (s, c) = theta.sin_cos();
+                let mut r = t.r;
+                for row in 0..3 {
+                    let (a, b) = (t.r[(row, 0)], t.r[(row, 1)]);
+                    r[(row, 0)] = c * a + s * b;
+                    r[(row, 1)] = c * b - s * a;
+                }
+                Xform { r, p: t.p }
+            }
+            Self::PrismaticZ => Xform {
+                r: t.r,
+                p: t.p + t.r.column(2) * theta,
+            },
+            Self::General(a) => t.then(&Xform::from_matrix(&se3::exp(&(a * theta)))),
+        }
+    }
+
+    /// The joint's screw `A` (in its frame `{j}`) seen from a frame where `{j}` sits at `T`:
+    /// `Ad_T A`, which is `[z; p × z]` for a revolute and `[0; z]` for a prismatic joint, with
+    /// `z = R e_z`.
+    #[inline]
+    pub(super) fn axis_seen_from(&self, t: &Xform, axis: &Vector6<f64>) -> Vector6<f64> {
+        match self {
+            Self::RevoluteZ => {
+                let z = t.r.column(2).into_owned();
+                se3::stack(&z, &t.p.cross(&z))
+            }
+            Self::PrismaticZ => se3::stack(&Vector3::zeros(), &t.r.column(2).into_owned()),
+            Self::General(_) => t.motion(axis),
+        }
+    }
+}
+
 /// A frame `{j}` for a joint whose screw is `A = [ω; v]` in its link frame, as `K = T_{link,j}`,
 /// with the joint's kind there and its screw `Ad_{K⁻¹} A`:
 /// - revolute (`‖ω‖ = 1`, pitch `ω·v = 0`): z along `ω`, origin at the axis's point `ω × v`, so
 ///   the screw is `[e_z; 0]`;
 /// - prismatic (`ω = 0`, `‖v‖ = 1`): z along `v`, the screw `[0; e_z]`;
 /// - anything else keeps the link frame (`K = 1`).
+#[inline]
 pub(super) fn joint_frame(a: &Vector6<f64>) -> (Xform, JointExp, Vector6<f64>) {
     let w = a.fixed_rows::<3>(0).into_owned();
     let v = a.fixed_rows::<3>(3).into_owned();
@@ -315,8 +391,6 @@ mod tests {
         assert!((x.force_back(&twist) - ad_t.transpose() * twist).norm() < 1e-13);
         let m = matrix();
         assert!((x.congruence(&m) - ad_t.transpose() * m * ad_t).norm() < 1e-12);
-        let s = m + m.transpose();
-        assert!((x.congruence_symmetric(&s) - ad_t.transpose() * s * ad_t).norm() < 1e-12);
         let other = Vector6::new(-0.3, 0.8, 1.5, 0.2, -0.6, 0.9);
         assert!((ad(&twist, &other) - se3::small_adjoint(&twist) * other).norm() < 1e-14);
         assert!(
@@ -343,6 +417,10 @@ mod tests {
         let ad_t = se3::adjoint(&t);
         let moved = rigid.seen_from(&Xform::from_matrix(&t)).matrix();
         assert!((moved - ad_t.transpose() * g * ad_t).norm() < 1e-12);
+        // moved_to(T) is seen_from(T⁻¹): Ad_{T⁻¹}ᵀ G Ad_{T⁻¹}.
+        let ad_t_inv = se3::adjoint(&se3::inverse(&t));
+        let moved = rigid.moved_to(&Xform::from_matrix(&t)).matrix();
+        assert!((moved - ad_t_inv.transpose() * g * ad_t_inv).norm() < 1e-12);
         assert_eq!(RigidInertia::from_matrix(&matrix()), None);
     }
 
@@ -374,6 +452,20 @@ mod tests {
                 let t = Xform::from_matrix(&t);
                 assert!((fast.r - t.r).norm() < 1e-14, "{a:?} {theta}");
                 assert!((fast.p - t.p).norm() < 1e-14, "{a:?} {theta}");
+                // C e^{[A']θ} = C K⁻¹ e^{[A]θ} K, and the screw A' seen from there.
+                let after = kind.after(&c, theta);
+                let t = se3::from_parts(&c.r, &c.p)
+                    * se3::inverse(&k_matrix)
+                    * se3::exp(&(a * theta))
+                    * k_matrix;
+                let tx = Xform::from_matrix(&t);
+                assert!((after.r - tx.r).norm() < 1e-14, "{a:?} {theta}");
+                assert!((after.p - tx.p).norm() < 1e-14, "{a:?} {theta}");
+                let seen = kind.axis_seen_from(&after, &screw);
+                assert!(
+                    (seen - se3::adjoint(&t) * screw).norm() < 1e-13,
+                    "{a:?} {theta}"
+                );
             }
         }
         let x = Xform::from_matrix(&transform());

@@ -1,5 +1,6 @@
 //! The dynamics checks of `common::dynamics` on seeded random chains (1–7 revolute or prismatic
-//! joints, links with off-frame centres of mass): runs natively and, through
+//! joints, links with off-frame centres of mass; and chains with helical joints and inertias that
+//! are no rigid body's): runs natively and, through
 //! `wasm-pack test --headless --chrome`, in a real browser (where proptest is not used).
 
 use crate::common;
@@ -18,6 +19,23 @@ fn for_samples(seed: u64, check: impl Fn(&Chain, &State) -> Result<(), String>) 
         let (chain, kinds) = rng.chain();
         let state = checks::state(rng, &chain);
         check(&chain, &state).map_err(|e| format!("{kinds} chain: {e}"))
+    });
+}
+
+/// The checks that hold for any symmetric positive-definite link inertia and any screw, on
+/// [`SplitMix64::general_chain`]s: the algorithms' paths for helical joints and for inertias that
+/// are no rigid body's (the book's functions accept any `Gᵢ`).
+#[test]
+fn general_inertias_and_helical_joints_give_the_same_dynamics_every_way() {
+    common::for_samples(311, SAMPLES, |rng: &mut SplitMix64| {
+        let (chain, kinds) = rng.general_chain();
+        let state = checks::state(rng, &chain);
+        checks::mass_matrix_is_symmetric_positive_definite(&chain, &state.0)
+            .and_then(|()| checks::mass_matrix_three_ways(&chain, &state.0))
+            .and_then(|()| checks::inverse_dynamics_inverts_forward_dynamics(&chain, &state))
+            .and_then(|()| checks::aba_matches_cholesky(&chain, &state))
+            .and_then(|()| checks::kinetic_energy_is_the_mass_matrix_form(&chain, &state))
+            .map_err(|e| format!("{kinds} chain with general inertias: {e}"))
     });
 }
 

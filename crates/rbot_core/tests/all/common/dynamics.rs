@@ -81,16 +81,43 @@ impl SplitMix64 {
     /// A random chain of 1–7 joints (a quarter of them prismatic), with [`Self::spatial_inertia`]
     /// links.
     pub fn chain(&mut self) -> (Chain, String) {
+        self.chain_of(false)
+    }
+
+    /// A random chain that takes the algorithms' general paths: helical joints (pitch up to ±0.3
+    /// m/rad) among the revolute and prismatic ones, and link inertias that are symmetric positive
+    /// definite but no rigid body's (a physical inertia plus `0.05 BᵀB` for a random 6 × 6 `B`),
+    /// which the book's formulas take as well.
+    pub fn general_chain(&mut self) -> (Chain, String) {
+        self.chain_of(true)
+    }
+
+    fn chain_of(&mut self, general: bool) -> (Chain, String) {
         let n = self.int(1, 7);
         let mlist: Vec<Matrix4<f64>> = (0..=n).map(|_| self.transform_within(0.5)).collect();
-        let glist: Vec<Matrix6<f64>> = (0..n).map(|_| self.spatial_inertia()).collect();
+        let glist: Vec<Matrix6<f64>> = (0..n)
+            .map(|_| {
+                let g = self.spatial_inertia();
+                if general {
+                    let b = Matrix6::from_fn(|_, _| self.uniform(-1.0, 1.0));
+                    g + b.transpose() * b * 0.05
+                } else {
+                    g
+                }
+            })
+            .collect();
         let mut slist = Matrix6xX::zeros(n);
         let mut kinds = String::new();
         for i in 0..n {
             let w = self.unit_vector();
-            let s = if self.int(0, 3) == 0 {
+            let kind = self.int(0, 3);
+            let s = if kind == 0 {
                 kinds.push('P');
                 se3::stack(&Vector3::zeros(), &w)
+            } else if general && kind == 1 {
+                kinds.push('H');
+                let pitch = self.uniform(-0.3, 0.3);
+                se3::stack(&w, &(-w.cross(&self.vector(0.8)) + w * pitch))
             } else {
                 kinds.push('R');
                 se3::stack(&w, &(-w.cross(&self.vector(0.8))))
@@ -255,7 +282,11 @@ pub fn mass_matrix_derivatives_match_finite_differences(
 ) -> Result<(), String> {
     let err = |e: rbot_core::dynamics::DynamicsError| e.to_string();
     let dm = chain.mass_matrix_derivatives(theta).map_err(err)?;
-    let h = 1e-6;
+    // A step that keeps both the O(h²) truncation and the rounding ε‖M‖/h under 10⁻⁸: `M` is
+    // computed in the base frame, where a link's inertia about the base origin is large next to
+    // its own, so its rounding is larger than the difference of a 10⁻⁶ step can take (the worst
+    // seed gave 2·10⁻⁸ at h = 10⁻⁵ and under 10⁻⁸ at 3·10⁻⁵).
+    let h = 3e-5;
     for (k, analytic) in dm.iter().enumerate() {
         let mut plus = theta.clone();
         let mut minus = theta.clone();
