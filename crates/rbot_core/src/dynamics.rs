@@ -50,7 +50,7 @@ use crate::{se3, so3};
 
 mod spatial;
 
-use spatial::{JointExp, RigidInertia, Xform};
+use spatial::{FixedXform, JointExp, RigidInertia, Xform};
 
 /// The chain as its fast algorithms see it: each link in its joint's frame `{jᵢ}` (z along the
 /// joint axis, origin on it: [`spatial::joint_frame`]), where a revolute joint's screw is `[e_z; 0]`
@@ -63,7 +63,7 @@ struct JointFrames {
     /// `T'_{i,i−1} = e^{−[A'ᵢ]θᵢ} Cᵢ` in the joint frames.
     consts: Vec<Xform>,
     /// `Cᵢ⁻¹`, so that the joint frame `{jᵢ}` sits at `T'_{i−1,i} = Cᵢ⁻¹ e^{[A'ᵢ]θᵢ}` in its parent's.
-    consts_inv: Vec<Xform>,
+    consts_inv: Vec<FixedXform>,
     /// `A'ᵢ = Ad_{Kᵢ⁻¹} Aᵢ`.
     axes: Vec<Vector6<f64>>,
     /// `Some(k)` when `A'ᵢ` is the unit vector `e_k` (revolute: 2, prismatic: 5), so that
@@ -101,7 +101,10 @@ impl JointFrames {
             .map(|(g, (k, _, _))| RigidInertia::from_matrix(g).map(|b| b.seen_from(k)))
             .collect();
         Self {
-            consts_inv: consts.iter().map(Xform::inverse).collect(),
+            consts_inv: consts
+                .iter()
+                .map(|c| FixedXform::new(c.inverse()))
+                .collect(),
             consts,
             inertias: inertias
                 .iter()
@@ -476,27 +479,26 @@ impl Chain {
             let mut pose = Xform::identity();
             for (i, link) in links.iter_mut().enumerate().skip(1) {
                 pose = if i == 1 {
-                    f.exp[1].after(&f.consts_inv[1], theta[1])
+                    f.exp[1].after(&f.consts_inv[1].xform, theta[1])
                 } else {
-                    f.exp[i].after(&pose.then(&f.consts_inv[i]), theta[i])
+                    f.exp[i].after(&f.consts_inv[i].after(&pose), theta[i])
                 };
                 *link = (
                     f.exp[i].axis_seen_from(&pose, &f.axes[i]),
                     bodies[i].moved_to(&pose),
                 );
             }
-            let entries = m.as_mut_slice();
+            // Column i above the diagonal, then the mirror below it.
             let mut composite = RigidInertia::zero();
-            for i in (0..n).rev() {
+            for (i, column) in m.as_mut_slice().chunks_exact_mut(n).enumerate().rev() {
                 composite.add(&links[i].1);
                 let f_i = composite.apply(&links[i].0);
-                for (j, (s_j, _)) in links[..=i].iter().enumerate() {
-                    let mij = s_j.dot(&f_i);
-                    entries[i + j * n] = mij;
-                    entries[j + i * n] = mij;
+                for (mji, (s_j, _)) in column.iter_mut().zip(&links[..=i]) {
+                    *mji = s_j.dot(&f_i);
                 }
             }
         });
+        m.fill_lower_triangle_with_upper_triangle();
         m
     }
 
@@ -618,7 +620,7 @@ impl Chain {
         let f = &self.fast;
         // The frozen frame is {j₁} (link 1's joint frame now): gravity turned into it, the rest
         // as in {0}.
-        let base_from_first = f.exp[0].after(&f.consts_inv[0], theta[0]);
+        let base_from_first = f.exp[0].after(&f.consts_inv[0].xform, theta[0]);
         let gravity = base_from_first.r.tr_mul(g);
         let zero = Vector6::zeros();
         let mut ddtheta = DVector::zeros(n);
@@ -632,8 +634,8 @@ impl Chain {
                 for (i, (link, _)) in links.iter_mut().enumerate() {
                     pose = match i {
                         0 => Xform::identity(),
-                        1 => f.exp[1].after(&f.consts_inv[1], theta[1]),
-                        _ => f.exp[i].after(&pose.then(&f.consts_inv[i]), theta[i]),
+                        1 => f.exp[1].after(&f.consts_inv[1].xform, theta[1]),
+                        _ => f.exp[i].after(&f.consts_inv[i].after(&pose), theta[i]),
                     };
                     let s = f.exp[i].axis_seen_from(&pose, &f.axes[i]);
                     v += s * dtheta[i];
@@ -647,7 +649,7 @@ impl Chain {
                     };
                     *link = (s, c, y, spatial::minus_ad_transpose(&v, &momentum));
                 }
-                let tip = pose.then(&f.consts_inv[n]).inverse();
+                let tip = f.consts_inv[n].after(&pose).inverse();
                 links[n - 1].0.3 += tip.force_back(ftip);
                 for i in (0..n).rev() {
                     let (s, c, ia, pa) = links[i].0;

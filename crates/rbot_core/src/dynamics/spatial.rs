@@ -95,6 +95,68 @@ impl Xform {
     }
 }
 
+/// A constant transform of a chain, with its rotation's structure: robots are mostly described
+/// with right angles between their frames, and then the rotation is a signed permutation (one
+/// `±1` per column), so that `T C` only moves columns of `T`'s rotation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct FixedXform {
+    pub(super) xform: Xform,
+    /// `Some((k, σ))` when column `j` of `R` is `σⱼ e_{kⱼ}`.
+    permutation: Option<([usize; 3], [f64; 3])>,
+}
+
+impl FixedXform {
+    /// `C`, its rotation taken as a signed permutation when every entry is within `10⁻¹⁴` of 0 or
+    /// ±1 (a right angle in a file rounds to `cos(π/2) ≈ 6·10⁻¹⁷`), and then snapped to it.
+    pub(super) fn new(c: Xform) -> Self {
+        let tol = 1e-14;
+        let mut cols = [0; 3];
+        let mut signs = [0.0; 3];
+        let mut r = Matrix3::zeros();
+        let mut exact = true;
+        for j in 0..3 {
+            let col = c.r.column(j);
+            let k = col.iamax();
+            let unit = (col[k].abs() - 1.0).abs() <= tol;
+            let rest = (0..3).all(|i| i == k || col[i].abs() <= tol);
+            exact &= unit && rest;
+            cols[j] = k;
+            signs[j] = col[k].signum();
+            r[(k, j)] = signs[j];
+        }
+        if exact {
+            Self {
+                xform: Xform { r, p: c.p },
+                permutation: Some((cols, signs)),
+            }
+        } else {
+            Self {
+                xform: c,
+                permutation: None,
+            }
+        }
+    }
+
+    /// `T C = (R_T R_C, R_T p_C + p_T)`; for a signed permutation, column `j` of `R_T R_C` is
+    /// `σⱼ` times column `kⱼ` of `R_T`.
+    #[inline]
+    pub(super) fn after(&self, t: &Xform) -> Xform {
+        match &self.permutation {
+            Some((cols, signs)) => {
+                let mut r = Matrix3::zeros();
+                for j in 0..3 {
+                    r.set_column(j, &(t.r.column(cols[j]) * signs[j]));
+                }
+                Xform {
+                    r,
+                    p: t.r * self.xform.p + t.p,
+                }
+            }
+            None => t.then(&self.xform),
+        }
+    }
+}
+
 /// `ad_V W = [ω × ω'; ω × v' + v × ω']` for `V = [ω; v]`, `W = [ω'; v']`.
 #[inline]
 pub(super) fn ad(twist: &Vector6<f64>, other: &Vector6<f64>) -> Vector6<f64> {
@@ -398,6 +460,27 @@ mod tests {
                 .norm()
                 < 1e-14
         );
+    }
+
+    #[test]
+    fn fixed_transforms_by_signed_permutations_compose_like_any_other() {
+        let t = Xform::from_matrix(&transform());
+        let right_angles = Xform {
+            // Rx(π/2) Rz(−π/2) as a file gives it: cos(π/2) rounds to 6·10⁻¹⁷.
+            r: so3::exp(&Vector3::new(std::f64::consts::FRAC_PI_2, 0.0, 0.0))
+                * so3::exp(&Vector3::new(0.0, 0.0, -std::f64::consts::FRAC_PI_2)),
+            p: Vector3::new(0.1, -0.2, 0.3),
+        };
+        let fixed = FixedXform::new(right_angles);
+        assert!(fixed.permutation.is_some(), "{:?}", right_angles.r);
+        assert!((fixed.xform.r - right_angles.r).amax() < 1e-15);
+        let general = FixedXform::new(t);
+        assert!(general.permutation.is_none());
+        for (c, f) in [(right_angles, fixed), (t, general)] {
+            let direct = t.then(&c);
+            let fast = f.after(&t);
+            assert!((fast.r - direct.r).amax() < 1e-15 && (fast.p - direct.p).amax() < 1e-15);
+        }
     }
 
     #[test]
