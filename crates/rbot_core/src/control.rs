@@ -137,31 +137,28 @@ impl Controller {
             }
             .into());
         }
-        let e = theta_d - theta;
-        let de = dtheta_d - dtheta;
-        let feedback = self.kp.component_mul(&e) + self.kd.component_mul(&de);
-        let tau = match self.law {
-            Law::Pd => {
-                // Validate the state as the other laws do.
-                self.model.gravity_forces(theta, &Vector3::zeros())?;
-                feedback
-            }
-            Law::PdGravity => feedback + self.model.gravity_forces(theta, g)?,
+        self.model.joint_vector("θ", theta)?;
+        self.model.joint_vector("θ̇", dtheta)?;
+        // K_p e + K_d ė in one pass (no vector per term: this runs at every integrator stage).
+        let feedback = DVector::from_fn(n, |i, _| {
+            self.kp[i] * (theta_d[i] - theta[i]) + self.kd[i] * (dtheta_d[i] - dtheta[i])
+        });
+        let mut tau = match self.law {
+            Law::Pd => feedback,
+            Law::PdGravity => self.model.gravity_forces(theta, g)? + feedback,
+            // M̂ (θ̈_d + K_p e + K_d ė) + ĉ + ĝ is inverse dynamics at that acceleration: one
+            // Newton–Euler pass instead of the mass matrix, a product and another pass.
             Law::ComputedTorque => {
-                let m = self.model.mass_matrix(theta)?;
-                let h = self.model.inverse_dynamics(
-                    theta,
-                    dtheta,
-                    &DVector::zeros(n),
-                    g,
-                    &Vector6::zeros(),
-                )?;
-                m * (ddtheta_d + feedback) + h
+                let mut acceleration = feedback;
+                acceleration += ddtheta_d;
+                self.model
+                    .inverse_dynamics(theta, dtheta, &acceleration, g, &Vector6::zeros())?
             }
         };
-        Ok(DVector::from_fn(n, |i, _| {
-            tau[i].clamp(-self.torque_limit[i], self.torque_limit[i])
-        }))
+        for (t, limit) in tau.iter_mut().zip(self.torque_limit.iter()) {
+            *t = t.clamp(-limit, *limit);
+        }
+        Ok(tau)
     }
 }
 
@@ -259,7 +256,7 @@ pub fn track(
             .torque(q, v, &reference(t), &g)
             .map_err(|e| e.to_string())?;
         plant
-            .forward_dynamics(q, v, &tau, &g, &Vector6::zeros())
+            .forward_dynamics_aba(q, v, &tau, &g, &Vector6::zeros())
             .map_err(|e| e.to_string())
     };
     let run = simulate(

@@ -143,9 +143,13 @@ impl JointFrames {
 }
 
 /// `work` on `n` copies of `fill`: in an array on the stack for up to 8 joints (every preset and
-/// bundled robot), in a `Vec` beyond, so the algorithms allocate nothing per call but their result.
+/// bundled robot; one of 3 for the planar arms, whose filling would otherwise cost more than their
+/// dynamics), in a `Vec` beyond, so the algorithms allocate nothing per call but their result.
 fn with_scratch<T: Copy, R>(n: usize, fill: T, work: impl FnOnce(&mut [T]) -> R) -> R {
-    if n <= 8 {
+    if n <= 3 {
+        let mut on_stack = [fill; 3];
+        work(&mut on_stack[..n])
+    } else if n <= 8 {
         let mut on_stack = [fill; 8];
         work(&mut on_stack[..n])
     } else {
@@ -355,7 +359,12 @@ impl Chain {
         finite("F_tip", ftip.iter())
     }
 
-    fn joint_vector(&self, what: &'static str, v: &DVector<f64>) -> Result<(), DynamicsError> {
+    /// `Ok` when `v` has one finite entry per joint; otherwise the error that names `what`.
+    pub(crate) fn joint_vector(
+        &self,
+        what: &'static str,
+        v: &DVector<f64>,
+    ) -> Result<(), DynamicsError> {
         size(what, v.len(), self.dof())?;
         finite(what, v.iter())
     }
@@ -656,7 +665,9 @@ impl Chain {
                     let u_vec = ia * s;
                     let d = s.dot(&u_vec);
                     let u = tau[i] - s.dot(&pa);
-                    let scale = 1.0 + ia.norm();
+                    // Iᴬ is positive semi-definite, so its trace bounds its size (≥ its
+                    // largest eigenvalue, ≤ √6 times its Frobenius norm) at a sixth of the work.
+                    let scale = 1.0 + ia.trace().abs();
                     if d.is_nan() || d <= 1e-14 * scale {
                         return Err(DynamicsError::SingularMassMatrix);
                     }

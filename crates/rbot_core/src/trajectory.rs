@@ -132,9 +132,13 @@ pub fn joint_reference(
     t: f64,
 ) -> (DVector<f64>, DVector<f64>, DVector<f64>) {
     let n = start.len().min(end.len());
-    let delta = end.rows(0, n) - start.rows(0, n);
     let (s, ds, dds) = scaling.rates(duration, t);
-    (start.rows(0, n) + &delta * s, &delta * ds, &delta * dds)
+    let delta = |i: usize| end[i] - start[i];
+    (
+        DVector::from_fn(n, |i, _| start[i] + delta(i) * s),
+        DVector::from_fn(n, |i, _| delta(i) * ds),
+        DVector::from_fn(n, |i, _| delta(i) * dds),
+    )
 }
 
 /// The largest number of samples [`joint_trajectory`] produces (a bound on what a user can ask
