@@ -10,14 +10,15 @@
 //!   release profile the app ships (opt-level "z"); tables of native versus wasm with the ratios,
 //! - criterion's `dynamics` bench (CRBA, RNEA and ABA of the UR5 and the Panda read from their URDF
 //!   files) against pinocchio timed in the same run ([`crate::pinocchio`]; skipped with a note
-//!   when there is no C++ compiler), native and wasm,
+//!   when there is no C++ compiler), native and wasm, and the chapter-5 lessons' physics at
+//!   1 kHz with the share of a frame it takes in the shipped build,
 //! - the release `.wasm` size, raw and gzip -9,
 //! - navigation → first rendered frame in headless Chromium, median of 5, for a 2D and a 3D lesson,
 //!   and frames per second while orbiting a 3D view (tests/e2e/first-frame.mjs).
 //!
 //! `--no-criterion` reuses criterion's last estimates (target/criterion); `--no-site` skips the web
 //! build, its size and the first-frame time; `--only-dynamics` runs only the dynamics bench and its
-//! table (with the wasm workloads, which are built together).
+//! tables (with the wasm workloads, which are built together).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -137,13 +138,15 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let wasm_optz = wasm_workloads(&["--release"], "optz")?;
     if only_dynamics {
         let (ours, peer) = dynamics_rounds(!has_flag(args, "--no-criterion"))?;
-        return print_dynamics_table(&ours, &wasm_opt3, &wasm_optz, peer.as_ref());
+        print_dynamics_table(&ours, &wasm_opt3, &wasm_optz, peer.as_ref())?;
+        return print_physics_table(&wasm_opt3, &wasm_optz);
     }
     print_rigid_table(&wasm_opt3, &wasm_optz)?;
     print_planning_table(&wasm_opt3, &wasm_optz)?;
     print_kinematics_tables(&wasm_opt3, &wasm_optz)?;
     let (ours, peer) = dynamics_rounds(!has_flag(args, "--no-criterion"))?;
     print_dynamics_table(&ours, &wasm_opt3, &wasm_optz, peer.as_ref())?;
+    print_physics_table(&wasm_opt3, &wasm_optz)?;
     if has_flag(args, "--no-site") {
         return Ok(());
     }
@@ -569,6 +572,58 @@ fn print_dynamics_table(
             fmt_ratio(wasm, native),
             met(wasm_ratio.map(|r| r <= KINEMATICS_WASM_RATIO_GOAL)),
             fmt_time(lookup(optz, name)),
+        );
+    }
+    if !missing.is_empty() {
+        return Err(format!(
+            "no criterion estimates for {} in {} (run without --no-criterion)",
+            missing.join(", "),
+            dir.display()
+        ));
+    }
+    Ok(())
+}
+
+/// The chapter-5 lessons' physics workloads (dynamics_workloads.rs): each call simulates
+/// [`PHYSICS_SPAN_MS`] of physics at 1 kHz.
+const PHYSICS_WORKLOADS: &[&str] = &[
+    "physics_double_pendulum",
+    "physics_joint_control_2r",
+    "physics_joint_control_3r",
+    "physics_mecanum_base",
+    "physics_panda_aba",
+];
+/// Milliseconds of physics per `physics_*` call (`PHYSICS_SPAN` in dynamics_workloads.rs).
+const PHYSICS_SPAN_MS: f64 = 100.0;
+/// Issue 12's goal: a lesson's 1 kHz physics takes at most this share of each frame.
+const PHYSICS_FRAME_SHARE_GOAL: f64 = 0.10;
+
+/// Each lesson's physics: the cost of 1 ms of it natively and in wasm, and the share of a frame
+/// that 1 kHz physics in real time takes in the shipped build (1 ms of physics per 1 ms of wall
+/// time at any frame rate: `(ns per call / 100) / 10⁶ ns`).
+fn print_physics_table(opt3: &[(String, f64)], optz: &[(String, f64)]) -> Result<(), String> {
+    let dir = criterion_dir();
+    println!(
+        "\n| lesson physics (1 kHz, RK4) | 1 ms of it, native | wasm opt3 | wasm opt-z (shipped) | share of each frame, shipped | goal ≤ {:.0} % |",
+        PHYSICS_FRAME_SHARE_GOAL * 100.0
+    );
+    println!("|---|---|---|---|---|---|");
+    let per_ms = |ns: Option<f64>| ns.map(|n| n / PHYSICS_SPAN_MS);
+    let mut missing = Vec::new();
+    for &name in PHYSICS_WORKLOADS {
+        let native = criterion_median_ns(&dir, "dynamics", name);
+        if native.is_none() {
+            missing.push(name);
+        }
+        let shipped = per_ms(lookup(optz, name));
+        let share = shipped.map(|ns| ns / 1e6);
+        println!(
+            "| {name} | {} | {} | {} | {} | {} |",
+            fmt_time(per_ms(native)),
+            fmt_time(per_ms(lookup(opt3, name))),
+            fmt_time(shipped),
+            share.map_or_else(|| "–".to_owned(), |s| format!("{:.1} %", s * 100.0)),
+            met(share.map(|s| s <= PHYSICS_FRAME_SHARE_GOAL)),
         );
     }
     if !missing.is_empty() {

@@ -33,10 +33,15 @@ fn kinematics_inputs() -> &'static kinematics_workloads::KinematicsInputs {
     INPUTS.get_or_init(kinematics_workloads::KinematicsInputs::new)
 }
 
-/// The dynamics chains (read from the bundled URDF files) and states, built on first use.
+/// The dynamics chains (read from the bundled URDF files), states and lesson physics, built on
+/// first use. Thread-local, not a `static`: the homework-18 mission keeps its arm's run in a
+/// `OnceCell`, so it is not `Sync` (and wasm here has one thread).
 fn dynamics_inputs() -> &'static dynamics_workloads::DynamicsInputs {
-    static INPUTS: OnceLock<dynamics_workloads::DynamicsInputs> = OnceLock::new();
-    INPUTS.get_or_init(dynamics_workloads::DynamicsInputs::new)
+    thread_local! {
+        static INPUTS: &'static dynamics_workloads::DynamicsInputs =
+            Box::leak(Box::new(dynamics_workloads::DynamicsInputs::new()));
+    }
+    INPUTS.with(|inputs| *inputs)
 }
 
 /// Which list workload `index` is in, and its index there.
