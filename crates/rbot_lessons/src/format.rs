@@ -68,13 +68,41 @@ pub fn number(x: f64, significant: usize) -> String {
     }
 }
 
-/// An angle in radians shown in degrees with one decimal and the degree sign: `90.0°`.
+/// An angle in radians shown in degrees with one decimal and the degree sign: `90.0°` (and
+/// `0.0°`, not `-0.0°`, for a tiny negative angle).
+///
+/// ```
+/// use rbot_lessons::format::degrees;
+/// assert_eq!(degrees(std::f64::consts::FRAC_PI_2), "90.0°");
+/// assert_eq!(degrees(-1e-9), "0.0°");
+/// assert_eq!(degrees(-0.5f64.to_radians()), "-0.5°");
+/// ```
 pub fn degrees(rad: f64) -> String {
     if rad.is_finite() {
-        format!("{:.1}°", rad.to_degrees())
+        format!("{}°", decimal(rad.to_degrees(), 1))
     } else {
         number(rad, 3)
     }
+}
+
+/// `x` with `decimals` decimals and no padding, a negative number that rounds to zero written
+/// without its sign; non-finite values spelled out as in [`number`].
+///
+/// ```
+/// use rbot_lessons::format::decimal;
+/// assert_eq!(decimal(-0.0000001, 3), "0.000");
+/// assert_eq!(decimal(-0.04, 1), "0.0");
+/// assert_eq!(decimal(-2.2204, 2), "-2.22");
+/// ```
+pub fn decimal(x: f64, decimals: usize) -> String {
+    if !x.is_finite() {
+        return number(x, 3);
+    }
+    let mut s = format!("{x:.decimals$}");
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s.remove(0);
+    }
+    s
 }
 
 /// Fixed-point with `decimals` decimals, right-aligned to 8 characters, `-0.000` written as `0.000`;
@@ -87,14 +115,7 @@ pub fn degrees(rad: f64) -> String {
 /// assert_eq!(fixed(-2.2204, 3), "  -2.220");
 /// ```
 pub fn fixed(x: f64, decimals: usize) -> String {
-    if !x.is_finite() {
-        return format!("{:>8}", number(x, 3));
-    }
-    let mut s = format!("{x:.decimals$}");
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s.remove(0);
-    }
-    format!("{s:>8}")
+    format!("{:>8}", decimal(x, decimals))
 }
 /// A vector written compactly for a prompt: `(1, -2, 0.5)`.
 pub fn compact(v: &[f64]) -> String {

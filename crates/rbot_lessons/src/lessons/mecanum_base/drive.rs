@@ -7,6 +7,7 @@ use nalgebra::{Vector3, Vector4};
 use rbot_core::mecanum::homework18::{Command, Drive};
 
 use super::MecanumBase;
+use crate::format;
 use crate::widgets::{Notice, notice_ui, table_ui};
 
 /// The twist sliders' limits: `|v| ≤` this (m/s), `|ω| ≤` [`MAX_TURN_DEG`].
@@ -190,11 +191,11 @@ impl MecanumBase {
         };
         let p = drive.pose();
         ui.label(format!(
-            "t = {:.1} s · pose ({:.3} m, {:.3} m, {:.1}°) · closest to a wall {:.3} m",
+            "t = {:.1} s · pose ({} m, {} m, {}) · closest to a wall {:.3} m",
             drive.time(),
-            p.x,
-            p.y,
-            p.z.to_degrees(),
+            format::decimal(p.x, 3),
+            format::decimal(p.y, 3),
+            format::degrees(p.z),
             drive.min_clearance()
         ));
         if let Some(c) = drive.contact() {
@@ -210,7 +211,7 @@ impl MecanumBase {
         }
         let row = |name: &str, v: &Vector4<f64>, d: usize| {
             std::iter::once(name.to_owned())
-                .chain(v.iter().map(|x| crate::format::fixed(*x, d)))
+                .chain(v.iter().map(|x| format::fixed(*x, d)))
                 .collect::<Vec<_>>()
         };
         let speeds = drive.wheel_speeds();

@@ -192,10 +192,10 @@ impl MecanumBase {
             );
             let err = (s.reference - s.pose).xy().norm();
             ui.label(format!(
-                "pose ({:.3} m, {:.3} m, {:.1}°) · tracking error {:.1} mm",
-                s.pose.x,
-                s.pose.y,
-                s.pose.z.to_degrees(),
+                "pose ({} m, {} m, {}) · tracking error {:.1} mm",
+                format::decimal(s.pose.x, 3),
+                format::decimal(s.pose.y, 3),
+                format::degrees(s.pose.z),
                 1000.0 * err
             ));
         }
@@ -209,11 +209,7 @@ impl MecanumBase {
         ui.label(RichText::new("The arm (computed torque to its carrying pose)").strong());
         let deg = |v: &nalgebra::DVector<f64>| {
             v.iter()
-                .map(|x| {
-                    // Rounded to 0.1°; a tiny negative angle is shown as 0.0, not -0.0.
-                    let d = x.to_degrees();
-                    format!("{:.1}", if d.abs() < 0.05 { 0.0 } else { d })
-                })
+                .map(|x| format::decimal(x.to_degrees(), 1))
                 .collect::<Vec<_>>()
                 .join(", ")
         };
