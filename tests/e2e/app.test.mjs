@@ -373,6 +373,28 @@ test("manipulator_dynamics: the Panda's torques in the browser follow a joint sl
   await context.close();
 });
 
+test("joint_control: a softer K_p in the browser re-runs the three laws and redraws the arms and plots", async () => {
+  const { page, context, problems } = await open(browser, `${base}/index.html?lesson=joint_control`);
+  await waitForApp(page);
+  const canvas = page.locator("#rbot-canvas");
+  const before = await waitForDrawn(canvas);
+  const widgets = await inspect(page);
+  const all = await widgets();
+  for (const law of ["PD", "PD + gravity", "Computed torque"]) {
+    assert.ok(all.some((w) => (w.label ?? w.value) === law), `${law} is shown`);
+  }
+  // K_p's slider is logarithmic over 1…400: 100 sits at 77 % of it; drag it to about 8.
+  const slider = findWidget(all, "Slider", "K_p (1/s²)");
+  await dragSlider(page, canvas, slider, 0.77, 0.35);
+  const kp = await waitForParam(page, "kp");
+  assert.ok(kp && parseFloat(kp) < 50, `the softer gain is in the address bar: ${page.url()}`);
+  const after = await canvas.screenshot();
+  await saveArtifact("joint_control-soft.png", after);
+  assert.ok(pixelDiff(before, after) > 2000, "the arms, the error and torque plots are redrawn");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test("double_pendulum: explicit Euler's energy grows in the browser, RK4's does not", async () => {
   const { page, context, problems } = await open(browser, `${base}/index.html?lesson=double_pendulum`);
   await waitForApp(page);
