@@ -85,7 +85,8 @@ pub enum StopReason {
         /// The rejected step size.
         h: f64,
     },
-    /// A step size or end time that is not a positive finite number, or tolerances that are not.
+    /// A step size or end time that is not a positive finite number, tolerances that are not, or a
+    /// state with more or fewer velocities than coordinates.
     #[error("{0}")]
     BadSettings(&'static str),
     /// [`MAX_STEPS`] steps were taken before the end time.
@@ -219,6 +220,11 @@ fn step_inner(
     }
     let State { t, q, v } = state;
     let (t, q, v) = (*t, q, v);
+    if q.len() != v.len() {
+        return Err(StopReason::BadSettings(
+            "the state needs as many velocities as coordinates",
+        ));
+    }
     let fixed = |s: State| {
         Ok(Step {
             state: checked(t, s)?,
@@ -226,36 +232,44 @@ fn step_inner(
             rejected: 0,
         })
     };
+    // `x + y s` in one pass (one vector, not two: these run at every stage of every step).
+    let plus = |x: &DVector<f64>, y: &DVector<f64>, s: f64| x.zip_map(y, |a, b| a + b * s);
     match integrator {
         Integrator::ExplicitEuler => {
             let a = accel(model, t, q, v)?;
             fixed(State {
                 t: t + h,
-                q: q + v * h,
-                v: v + a * h,
+                q: plus(q, v, h),
+                v: plus(v, &a, h),
             })
         }
         Integrator::SemiImplicitEuler => {
             let a = accel(model, t, q, v)?;
-            let v1 = v + a * h;
+            let v1 = plus(v, &a, h);
             fixed(State {
                 t: t + h,
-                q: q + &v1 * h,
+                q: plus(q, &v1, h),
                 v: v1,
             })
         }
         Integrator::Rk4 => {
             let a1 = accel(model, t, q, v)?;
-            let (q2, v2) = (q + v * (h / 2.0), v + &a1 * (h / 2.0));
+            let (q2, v2) = (plus(q, v, h / 2.0), plus(v, &a1, h / 2.0));
             let a2 = accel(model, t + h / 2.0, &q2, &v2)?;
-            let (q3, v3) = (q + &v2 * (h / 2.0), v + &a2 * (h / 2.0));
+            let (q3, v3) = (plus(q, &v2, h / 2.0), plus(v, &a2, h / 2.0));
             let a3 = accel(model, t + h / 2.0, &q3, &v3)?;
-            let (q4, v4) = (q + &v3 * h, v + &a3 * h);
+            let (q4, v4) = (plus(q, &v3, h), plus(v, &a3, h));
             let a4 = accel(model, t + h, &q4, &v4)?;
+            let n = q.len();
+            let sixth = h / 6.0;
             fixed(State {
                 t: t + h,
-                q: q + (v + &v2 * 2.0 + &v3 * 2.0 + &v4) * (h / 6.0),
-                v: v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (h / 6.0),
+                q: DVector::from_fn(n, |i, _| {
+                    q[i] + (v[i] + v2[i] * 2.0 + v3[i] * 2.0 + v4[i]) * sixth
+                }),
+                v: DVector::from_fn(n, |i, _| {
+                    v[i] + (a1[i] + a2[i] * 2.0 + a3[i] * 2.0 + a4[i]) * sixth
+                }),
             })
         }
         Integrator::DormandPrince { rtol, atol } => dormand_prince(model, state, h, rtol, atol),

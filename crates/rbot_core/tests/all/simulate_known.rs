@@ -301,6 +301,32 @@ fn a_failing_model_and_bad_settings_stop_the_run() {
         "{:?}",
         run.stop
     );
+    // A state with more coordinates than velocities is refused by every integrator (it used to
+    // reach nalgebra's size assertion in `q + v h`).
+    for integrator in [
+        Integrator::ExplicitEuler,
+        Integrator::SemiImplicitEuler,
+        Integrator::Rk4,
+        Integrator::DormandPrince {
+            rtol: 1e-9,
+            atol: 1e-12,
+        },
+    ] {
+        let run = simulate(
+            integrator,
+            &mut oscillator(),
+            None,
+            start(&[1.0, 2.0], &[0.0]),
+            1.0,
+            0.1,
+        );
+        assert!(
+            matches!(run.stop, Some(StopReason::BadSettings(m)) if m.contains("velocities")),
+            "{integrator:?}: {:?}",
+            run.stop
+        );
+        assert_eq!(run.states.len(), 1, "only the initial state");
+    }
 }
 
 #[test]
