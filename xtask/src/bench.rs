@@ -574,14 +574,20 @@ fn print_dynamics_table(
             fmt_time(lookup(optz, name)),
         );
     }
-    if !missing.is_empty() {
-        return Err(format!(
-            "no criterion estimates for {} in {} (run without --no-criterion)",
-            missing.join(", "),
-            dir.display()
-        ));
+    no_missing_estimates(&missing, &dir)
+}
+
+/// `Ok` when criterion had an estimate for every workload; otherwise the error naming the
+/// missing ones.
+fn no_missing_estimates(missing: &[&str], dir: &Path) -> Result<(), String> {
+    if missing.is_empty() {
+        return Ok(());
     }
-    Ok(())
+    Err(format!(
+        "no criterion estimates for {} in {} (run without --no-criterion)",
+        missing.join(", "),
+        dir.display()
+    ))
 }
 
 /// The chapter-5 lessons' physics workloads (dynamics_workloads.rs): each call simulates
@@ -626,14 +632,7 @@ fn print_physics_table(opt3: &[(String, f64)], optz: &[(String, f64)]) -> Result
             met(share.map(|s| s <= PHYSICS_FRAME_SHARE_GOAL)),
         );
     }
-    if !missing.is_empty() {
-        return Err(format!(
-            "no criterion estimates for {} in {} (run without --no-criterion)",
-            missing.join(", "),
-            dir.display()
-        ));
-    }
-    Ok(())
+    no_missing_estimates(&missing, &dir)
 }
 
 /// One row of the kinematics bench's IK success file.

@@ -236,6 +236,20 @@ impl ControlledArm {
     }
 }
 
+/// [`PHYSICS_SPAN`] of RK4 at [`PHYSICS_STEP`] from `initial`: the last `q₁` (NaN if the run
+/// stopped with no state).
+fn rk4_span(model: &mut impl simulate::Model, initial: State) -> f64 {
+    let run = simulate::simulate(
+        Integrator::Rk4,
+        model,
+        None,
+        black_box(initial),
+        PHYSICS_SPAN,
+        PHYSICS_STEP,
+    );
+    run.states.last().map_or(f64::NAN, |s| s.q[0])
+}
+
 /// The chapter-5 lessons' physics (see the module documentation).
 pub struct PhysicsInputs {
     /// `double_pendulum`'s first pendulum.
@@ -302,15 +316,7 @@ impl PhysicsInputs {
             q: DVector::from_column_slice(&[100f64.to_radians(), 160f64.to_radians()]),
             v: DVector::zeros(2),
         };
-        let run = simulate::simulate(
-            Integrator::Rk4,
-            &mut model,
-            None,
-            black_box(initial),
-            PHYSICS_SPAN,
-            PHYSICS_STEP,
-        );
-        run.states.last().map_or(f64::NAN, |s| s.q[0])
+        rk4_span(&mut model, initial)
     }
 
     /// `mecanum_base`: the base's mission and the arm's run, [`PHYSICS_SPAN`] each.
@@ -363,15 +369,7 @@ impl DynamicsInputs {
             q: self.panda.q[0].clone(),
             v: DVector::zeros(chain.dof()),
         };
-        let run = simulate::simulate(
-            Integrator::Rk4,
-            &mut model,
-            None,
-            black_box(initial),
-            PHYSICS_SPAN,
-            PHYSICS_STEP,
-        );
-        run.states.last().map_or(f64::NAN, |s| s.q[0])
+        rk4_span(&mut model, initial)
     }
 }
 
