@@ -125,6 +125,18 @@ impl JointFrames {
         }
     }
 
+    /// The pose of joint `i`'s frame (0-based `i`) in the first joint's frame, from `previous`,
+    /// that of joint `i − 1`: `previous · C⁻¹ · e^{[A']θ}` with this joint's constant `C` and
+    /// screw `A'`. Joint 0's pose is the identity, so joint 1's needs no product. CRBA and ABA
+    /// walk the chain with it.
+    fn pose_in_first(&self, i: usize, previous: &Xform, theta: f64) -> Xform {
+        match i {
+            0 => Xform::identity(),
+            1 => self.exp[1].after(&self.consts_inv[1].xform, theta),
+            _ => self.exp[i].after(&self.consts_inv[i].after(previous), theta),
+        }
+    }
+
     /// `G'ᵢ V`, by the rigid body's form when every link has one.
     fn inertia_times(&self, i: usize, v: &Vector6<f64>) -> Vector6<f64> {
         match &self.rigid {
@@ -487,11 +499,7 @@ impl Chain {
             links[0] = (f.axes[0], bodies[0]);
             let mut pose = Xform::identity();
             for (i, link) in links.iter_mut().enumerate().skip(1) {
-                pose = if i == 1 {
-                    f.exp[1].after(&f.consts_inv[1].xform, theta[1])
-                } else {
-                    f.exp[i].after(&f.consts_inv[i].after(&pose), theta[i])
-                };
+                pose = f.pose_in_first(i, &pose, theta[i]);
                 *link = (
                     f.exp[i].axis_seen_from(&pose, &f.axes[i]),
                     bodies[i].moved_to(&pose),
@@ -641,11 +649,7 @@ impl Chain {
                 let mut pose = Xform::identity();
                 let mut v = Vector6::zeros();
                 for (i, (link, _)) in links.iter_mut().enumerate() {
-                    pose = match i {
-                        0 => Xform::identity(),
-                        1 => f.exp[1].after(&f.consts_inv[1].xform, theta[1]),
-                        _ => f.exp[i].after(&f.consts_inv[i].after(&pose), theta[i]),
-                    };
+                    pose = f.pose_in_first(i, &pose, theta[i]);
                     let s = f.exp[i].axis_seen_from(&pose, &f.axes[i]);
                     v += s * dtheta[i];
                     let c = spatial::ad(&v, &s) * dtheta[i];
